@@ -106,7 +106,7 @@ int main(int argc, char **argv)
   if (ie >= 0) u[ie] = -0.7588 * DEG;
   if (it >= 0) u[it] = 0.1385;
   for (int e = 0; e < m->nengines; e++)
-    if (ac.engine_state[e] >= 0) x0[ac.engine_state[e]] = hq_engine_steady_state(&ac, e, 0.1385);
+    if (ac.engine_state[e] >= 0) x0[ac.engine_state[e]] = hq_engine_steady_state(ac.model, e, 0.1385);
   int ke = hq_model_effector(m, "elevator");
   if (ke >= 0 && ac.effector_state[ke] >= 0) x0[ac.effector_state[ke]] = -0.7588 * DEG;
 

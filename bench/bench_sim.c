@@ -23,7 +23,7 @@ static void resid(const hq_aircraft *ac, const double *z, double *x, double *u, 
   x[HQ_X_ALPHA] = x[HQ_X_THETA] = z[0];
   u[iu[0]] = z[1];
   u[iu[1]] = z[2];
-  hq_sim_settle(ac, u, x);
+  hq_control_settle(ac, u, x);
   hq_dynamics_eval(ac, x, u, xd, NULL);
   r[0] = xd[HQ_X_VT];
   r[1] = xd[HQ_X_ALPHA];
@@ -80,7 +80,7 @@ int main(int argc, char **argv)
   x0[HQ_X_ALPHA] = x0[HQ_X_THETA] = 0.03691;
   u0[hq_model_input(m, "throttle")] = 0.1385;
   u0[hq_model_input(m, "elevator")] = -0.7588 * M_PI / 180;
-  hq_sim_settle(&ac, u0, x0);
+  hq_control_settle(&ac, u0, x0);
   hq_sim_options o;
   hq_sim_options_default(&o);
   o.dt = 0.01;

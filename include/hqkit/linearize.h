@@ -10,7 +10,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "hqkit/aircraft.h"
+#include "hqkit/dynamics.h"
 
 #include "hqkit/statespace.h"
 

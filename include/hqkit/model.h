@@ -15,6 +15,13 @@ extern "C" {
 
 #define HQ_NAME_MAX 48
 
+/* Fixed maxima; the loader rejects models beyond them, so that evaluation needs no allocation. */
+#define HQ_MODEL_MAX_ENGINES 8
+#define HQ_MODEL_MAX_EFFECTORS 32
+#define HQ_MODEL_MAX_INPUTS 32
+#define HQ_MODEL_MAX_CONFIG 16
+#define HQ_MODEL_MAX_TERMS 1024  /* a second-order VLM build-up of a many-surface aircraft has some 300 */
+
 /* Coefficients of the build-up, in the order of the body-axis set. With stability axes
  * declared, the force slots hold CD, CY, CL (drag back, side, lift up) instead of CX, CY, CZ,
  * and the moment slots stability-axis Cl, Cm, Cn. */
@@ -57,77 +64,16 @@ typedef struct {
   hq_factor scale;
 } hq_aero_term;
 
-/* Load-time compiled form of a dataset for the evaluation loop (aero_eval.c): flat arrays in
- * which each distinct table input is searched in its breakpoints once per evaluation, each
- * distinct (table, inputs) pair looked up once and each distinct "times" factor evaluated
- * once, with the operations of hq_table_eval and hq_expr_eval (so the same bits as evaluating
- * the terms one by one). Results go to slots: slot 0 holds 1, then the lookups, the factors
- * and the constants. A term is c[coeff] += ((k s[a]) s[b]) ((ks s[c]) s[d]), a missing part
- * being slot 0; a product with 1 is exact, so when at most two of k, s[a], s[b] are not 1 and
- * there is no scale the term is the same as c[coeff] += s[x] s[y] (k going to a slot). */
-#define HQ_AERO_MAX_AXES 32      /* beyond these a dataset is evaluated term by term */
-#define HQ_AERO_MAX_LOOKUPS 128
-#define HQ_AERO_MAX_FACTORS 64
-#define HQ_AERO_MAX_CONSTS 64
-#define HQ_AERO_FACTOR_SLOT (1 + HQ_AERO_MAX_LOOKUPS)
-#define HQ_AERO_CONST_SLOT (HQ_AERO_FACTOR_SLOT + HQ_AERO_MAX_FACTORS)
-#define HQ_AERO_MAX_SLOTS (HQ_AERO_CONST_SLOT + HQ_AERO_MAX_CONSTS)
-
-typedef struct {
-  int shape;              /* HQ_EXPR_VAR, _ABS, _SIGN, _MUL_K, _DIV_K inline; others through hq_expr_eval */
-  int var;
-  double k;
-  const hq_expr *expr;
-} hq_aero_input;
-
-typedef struct {          /* one distinct (input, breakpoints) */
-  hq_aero_input in;
-  const double *bp;
-  int n, uniform;
-  double inv_h, lo, hi;   /* lo = bp[0], hi = bp[n-1] */
-} hq_aero_axis;
-
-typedef struct {          /* one distinct (table, inputs); its result goes to slot 1 + its index */
-  const hq_table *table;
-  int table_index;        /* into hq_model.tables, for hq_outputs.range_table */
-  int fast;               /* multilinear 1-D or 2-D: interpolated inline while its axes are inside */
-  int linear_out;         /* fast, and every dimension extrapolates linearly: inline outside too */
-  int ndim;
-  int axis[HQ_TABLE_MAXDIM];
-} hq_aero_lookup;
-
-typedef struct {          /* a fast lookup, for the loop taken when every axis is inside */
-  const double *values;
-  long s0;                /* n[1] (2-D) */
-  int slot, axis0, axis1;
-} hq_aero_lut;
-
-typedef struct {
-  int coeff;
-  int x, y;               /* c[coeff] += s[x] s[y], unless general */
-  int general;            /* the full product below */
-  int a, b, c, d;         /* slots */
-  double k, ks;           /* the value's and the scale's constants */
-} hq_aero_cterm;
-
-typedef struct {
-  int naxes, nlookups, nfactors, nconsts, nterms;
-  double consts[HQ_AERO_MAX_CONSTS]; /* copied to their slots on every evaluation */
-  int nlut1, nlut2, nslow;
-  hq_aero_axis *axes;
-  hq_aero_lookup *lookups;
-  hq_aero_input *factors; /* slot HQ_AERO_FACTOR_SLOT + index */
-  hq_aero_lut *lut1, *lut2;
-  int *slow;              /* lookups that are not fast, in order */
-  hq_aero_cterm *terms;
-} hq_aero_program;
+/* Load-time compiled form of a dataset for the evaluation loop (private to the model: see
+ * src/model/aero_program.h). */
+struct hq_aero_program;
 
 typedef struct {
   char name[HQ_NAME_MAX];
   char description[160];
   int nterms;
   hq_aero_term *terms;    /* the base with this dataset's replacements, scales and additions applied */
-  hq_aero_program *compiled; /* in the block of terms (freed with it); NULL: evaluated term by term */
+  struct hq_aero_program *compiled; /* in the block of terms (freed with it); NULL: evaluated term by term */
 } hq_dataset;
 
 typedef struct {
@@ -246,6 +192,47 @@ const char *hq_model_coeff_name(const hq_model *m, int coeff);
 /* x position (body axes) of a point at fraction f of the MAC aft of its leading edge. */
 double hq_model_mac_x(const hq_model *m, double fraction);
 double hq_model_mac_fraction(const hq_model *m, double x);
+
+
+/* ---- evaluation of the model's data: air data, aerodynamic coefficients, engines ---------- */
+
+/* Air data and aerodynamic inputs at one instant. */
+typedef struct {
+  double vt, alpha, beta;      /* m/s, rad, rad */
+  double altitude;             /* m */
+  double p, q, r;              /* rad/s, body axes */
+  double rho, a, pressure;     /* kg/m^3, m/s, Pa (from the model's atmosphere) */
+  double mach, qbar;           /* -, Pa */
+} hq_air;
+
+/* Aerodynamic coefficients, forces and moments at one instant. */
+typedef struct {
+  double coeff[6];             /* coefficients about the CG, body axes: CX CY CZ Cl Cm Cn */
+  double coeff_ref[6];         /* the same about the aerodynamic reference point, in the model's axes */
+  double force[3];             /* N, body axes */
+  double moment[3];            /* N m about the CG */
+  unsigned range_flags;        /* OR of the tables' out-of-range bits */
+  int range_table;             /* first table out of range, or -1 */
+} hq_aero_result;
+
+/* Atmosphere of the model at altitude h, and the air data for vt, alpha, beta, rates. */
+hq_status hq_air_data(const hq_model *m, double vt, double alpha, double beta, double altitude, double p,
+                      double q, double r, hq_air *air, hq_diag *d);
+
+/* Aerodynamic coefficients of dataset `dataset` about the CG at cg (body axes, m) for the air
+ * data, the surface deflections (one per effector, rad) and the configuration variables (one
+ * per hq_model.config, SI). HQ_ERANGE when a table with the "error" policy was left. Pure,
+ * allocation-free. */
+hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
+                       const double *deflection, hq_aero_result *out);
+
+/* Thrust (N) of engine e (running) at the engine state (percent for F-16 power, fraction
+ * otherwise) and air data; range receives the thrust tables' out-of-range bits. */
+double hq_engine_thrust(const hq_model *m, int e, double state, const hq_air *air, unsigned *range);
+/* Steady engine state for a throttle setting (what the engine state settles to). */
+double hq_engine_steady_state(const hq_model *m, int e, double throttle);
+/* d(engine state)/dt at a state for a throttle setting. */
+double hq_engine_state_rate(const hq_model *m, int e, double state, double throttle);
 
 #ifdef __cplusplus
 }

@@ -156,9 +156,6 @@ void hq_sim_clear(hq_sim *s);
 /* Total pilot inputs u(t) = u0 + the inputs' increments (ac->nu values). */
 void hq_sim_inputs_at(const hq_sim *s, const double *u0, double t, double *u);
 
-/* Set the engine states of x to their steady value for the throttles of u, and the actuator
- * states to the commanded deflection (rates 0): the "settled" operating point. */
-void hq_sim_settle(const hq_aircraft *ac, const double *u, double *x);
 
 /* ---- output channels and histories ------------------------------------------------------ */
 

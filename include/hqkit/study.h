@@ -6,7 +6,7 @@
 
 #include <stdio.h>
 
-#include "hqkit/aircraft.h"
+#include "hqkit/dynamics.h"
 #include "hqkit/analysis.h"
 #include "hqkit/avl.h"
 #include "hqkit/criteria.h"

@@ -26,7 +26,7 @@ int hq_cli_is_help(const char *arg);
  * --dataset NAME, --mass-case NAME, --cg FRACTION (of the MAC), --engine-out N (1-based),
  * --config NAME=VALUE (for example flap=20deg). */
 #include <math.h>
-#include "hqkit/aircraft.h"
+#include "hqkit/dynamics.h"
 
 typedef struct {
   const char *dataset, *mass_case;

@@ -112,20 +112,7 @@ int hq_cmd_eval(int argc, char **argv)
   /* engine and actuator states settle at their inputs unless given */
   hq_outputs y;
   double xdot[HQ_AC_MAX_STATES];
-  for (int e = 0; e < m->nengines; e++) {
-    if (ac.engine_state[e] < 0) continue;
-    double thr = 0;
-    for (int i = 0; i < m->ninputs; i++)
-      if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) thr += u[i];
-    x[ac.engine_state[e]] = hq_engine_steady_state(&ac, e, thr < 0 ? 0 : thr > 1 ? 1 : thr);
-  }
-  for (int k = 0; k < m->neffectors; k++) {
-    if (ac.effector_state[k] < 0) continue;
-    const hq_effector *e = &m->effectors[k];
-    double c = 0;
-    for (int i = 0; i < e->ninputs; i++) c += e->gain[i] * u[e->input[i]];
-    x[ac.effector_state[k]] = c < e->min ? e->min : c > e->max ? e->max : c;
-  }
+  hq_control_settle(&ac, u, x);
   for (int k = 0; k < nst; k++) {
     int idx = hq_aircraft_state_index(&ac, st_name[k]);
     if (idx < HQ_X_NRIGID) { rc = hq_cli_usage_error("eval", "no engine or actuator state '%s'", st_name[k]); goto done; }
@@ -157,16 +144,16 @@ int hq_cmd_eval(int argc, char **argv)
     hq_json_end_object(&j);
     hq_json_key(&j, "coefficients");
     hq_json_begin_object(&j);
-    for (int i = 0; i < 6; i++) { hq_json_key(&j, cn[i]); hq_json_number(&j, y.coeff[i]); }
+    for (int i = 0; i < 6; i++) { hq_json_key(&j, cn[i]); hq_json_number(&j, y.aero.coeff[i]); }
     hq_json_end_object(&j);
     const char *axes[3] = {"x", "y", "z"};
     hq_json_key(&j, "force");
     hq_json_begin_object(&j);
-    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero_force[i] + y.thrust_force[i], "N"); }
+    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero.force[i] + y.thrust_force[i], "N"); }
     hq_json_end_object(&j);
     hq_json_key(&j, "moment");
     hq_json_begin_object(&j);
-    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero_moment[i] + y.thrust_moment[i], "N*m"); }
+    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero.moment[i] + y.thrust_moment[i], "N*m"); }
     hq_json_end_object(&j);
     hq_json_key(&j, "thrust");
     hq_json_begin_array(&j);
@@ -198,9 +185,9 @@ int hq_cmd_eval(int argc, char **argv)
     printf("air: VT %.8g m/s, Mach %.6g, qbar %.8g Pa, rho %.6g kg/m^3, alpha %.6g deg, beta %.6g deg\n", y.air.vt,
            y.air.mach, y.air.qbar, y.air.rho, y.air.alpha * DEG, y.air.beta * DEG);
     printf("coefficients about the CG (body axes):\n");
-    for (int i = 0; i < 6; i++) printf("  %-3s %+.10f\n", cn[i], y.coeff[i]);
-    print_vec3("aero force", y.aero_force, "N");
-    print_vec3("aero moment", y.aero_moment, "N*m");
+    for (int i = 0; i < 6; i++) printf("  %-3s %+.10f\n", cn[i], y.aero.coeff[i]);
+    print_vec3("aero force", y.aero.force, "N");
+    print_vec3("aero moment", y.aero.moment, "N*m");
     print_vec3("thrust force", y.thrust_force, "N");
     print_vec3("thrust moment", y.thrust_moment, "N*m");
     for (int e = 0; e < m->nengines; e++)

@@ -8,47 +8,30 @@
 #include <math.h>
 
 #include "hqkit/dynamics.h"
-#include "model/propulsion.h"
-
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
-
-/* Commanded deflection of effector k from the pilot inputs, within its limits. */
-static double effector_command(const hq_effector *e, const double *u)
-{
-  double c = 0;
-  for (int i = 0; i < e->ninputs; i++) c += e->gain[i] * u[e->input[i]];
-  return clampd(c, e->min, e->max);
-}
-
-/* Throttle of engine e: the sum of the throttle inputs that drive it, within 0..1. */
-static double engine_throttle(const hq_model *m, int e, const double *u)
-{
-  double t = 0;
-  for (int i = 0; i < m->ninputs; i++)
-    if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) t += u[i];
-  return clampd(t, 0.0, 1.0);
-}
+#include "hqkit/util.h"
 
 /* Actuator states: first order with a rate limit; second order with position and rate limits
  * applied to the states (the rate state stops at its limit, the position at its stops). */
 static void actuator_rates(const hq_aircraft *ac, const double *x, const double *u, double *xdot, double *defl)
 {
   const hq_model *m = ac->model;
+  double cmds[HQ_AC_MAX_EFFECTORS];
+  hq_control_effector_commands(ac, u, x, cmds);
   for (int k = 0; k < m->neffectors; k++) {
     const hq_effector *e = &m->effectors[k];
-    double cmd = effector_command(e, u);
+    double cmd = cmds[k];
     int s = ac->effector_state[k];
     if (s < 0) { defl[k] = cmd; continue; }
-    double pos = clampd(x[s], e->min, e->max);
+    double pos = hq_clamp(x[s], e->min, e->max);
     defl[k] = pos;
     if (e->order == HQ_ACT_FIRST_ORDER) {
       double rate = (cmd - pos) / e->tau;
-      if (e->rate_max > 0) rate = clampd(rate, -e->rate_max, e->rate_max);
+      if (e->rate_max > 0) rate = hq_clamp(rate, -e->rate_max, e->rate_max);
       if ((pos >= e->max && rate > 0) || (pos <= e->min && rate < 0)) rate = 0;
       xdot[s] = rate;
     } else {
       double rate = x[s + 1];
-      if (e->rate_max > 0) rate = clampd(rate, -e->rate_max, e->rate_max);
+      if (e->rate_max > 0) rate = hq_clamp(rate, -e->rate_max, e->rate_max);
       if ((pos >= e->max && rate > 0) || (pos <= e->min && rate < 0)) rate = 0;
       double acc = e->wn * e->wn * (cmd - pos) - 2.0 * e->zeta * e->wn * x[s + 1];
       if (e->rate_max > 0 && ((x[s + 1] >= e->rate_max && acc > 0) || (x[s + 1] <= -e->rate_max && acc < 0))) acc = 0;
@@ -62,10 +45,10 @@ static void actuator_rates(const hq_aircraft *ac, const double *x, const double 
  * (M_rigid + rho M_a) [v' w'] = [m a_rigid ; rhs_rot] by Cholesky (6 x 6, on the stack), where
  * a_rigid are the accelerations without it (kinematic + gravity + F/m) and rhs_rot the moment
  * equation's right-hand side. The generalized mass is positive definite (M_a is semi-definite). */
-static void apparent_mass_accelerations(const hq_aircraft *ac, double rho, const double a_rigid[3],
-                                        const double rhs_rot[3], double acc[6])
+static int apparent_mass_accelerations(const hq_aircraft *ac, double rho, const double a_rigid[3],
+                                       const double rhs_rot[3], double acc[6])
 {
-  double G[6][6], b[6];
+  double G[6][6];
   const double mass = ac->mass.mass;
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++) {
@@ -74,27 +57,8 @@ static void apparent_mass_accelerations(const hq_aircraft *ac, double rho, const
       else if (i >= 3 && j >= 3) rb = ac->mass.inertia[i - 3][j - 3];
       G[i][j] = rb + rho * ac->apparent_mass[i][j];
     }
-  for (int i = 0; i < 3; i++) b[i] = mass * a_rigid[i], b[3 + i] = rhs_rot[i];
-  for (int j = 0; j < 6; j++) { /* G = L L^T, L in the lower triangle */
-    double dj = G[j][j];
-    for (int k = 0; k < j; k++) dj -= G[j][k] * G[j][k];
-    G[j][j] = sqrt(dj);
-    for (int i = j + 1; i < 6; i++) {
-      double sij = G[i][j];
-      for (int k = 0; k < j; k++) sij -= G[i][k] * G[j][k];
-      G[i][j] = sij / G[j][j];
-    }
-  }
-  for (int i = 0; i < 6; i++) { /* L z = b */
-    double si = b[i];
-    for (int k = 0; k < i; k++) si -= G[i][k] * acc[k];
-    acc[i] = si / G[i][i];
-  }
-  for (int i = 5; i >= 0; i--) { /* L^T x = z */
-    double si = acc[i];
-    for (int k = i + 1; k < 6; k++) si -= G[k][i] * acc[k];
-    acc[i] = si / G[i][i];
-  }
+  for (int i = 0; i < 3; i++) acc[i] = mass * a_rigid[i], acc[3 + i] = rhs_rot[i];
+  return hq_dense_cholesky_solve(&G[0][0], 6, 6, acc);
 }
 
 hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double *u, double *xdot, hq_outputs *yout)
@@ -110,18 +74,21 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   hq_status s = hq_air_data(m, vt, alpha, beta, x[HQ_X_ALT], p, q, r, &y->air, NULL);
   if (s) return s;
   actuator_rates(ac, x, u, xdot, y->deflection);
-  if ((s = hq_aero_eval(ac, &y->air, y->deflection, y))) return s;
+  s = hq_aircraft_aero_eval(ac, &y->air, y->deflection, &y->aero);
+  y->range_flags = y->aero.range_flags;
+  y->range_table = y->aero.range_table;
+  if (s) return s;
 
   /* engines: thrust, moment about the CG, angular momentum */
   double F[3], M[3], h[3] = {0, 0, 0};
   for (int i = 0; i < 3; i++) y->thrust_force[i] = y->thrust_moment[i] = 0;
   for (int e = 0; e < m->nengines; e++) {
     const hq_engine *en = &m->engines[e];
-    double thr = engine_throttle(m, e, u);
+    double thr = hq_control_engine_throttle(ac, e, u);
     int st = ac->engine_state[e];
-    double es = st >= 0 ? x[st] : hq_engine_steady_state(ac, e, thr);
-    if (st >= 0) xdot[st] = hq_engine_state_rate(ac, e, es, thr);
-    double T = hq_engine_thrust(ac, e, es, &y->air, &y->range_flags);
+    double es = st >= 0 ? x[st] : hq_engine_steady_state(m, e, thr);
+    if (st >= 0) xdot[st] = hq_engine_state_rate(m, e, es, thr);
+    double T = hq_aircraft_engine_thrust(ac, e, es, &y->air, &y->range_flags);
     y->thrust[e] = T;
     y->power[e] = es;
     double f[3] = {T * en->direction[0], T * en->direction[1], T * en->direction[2]};
@@ -135,8 +102,8 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
     for (int i = 0; i < 3; i++) h[i] += en->angular_momentum * en->direction[i];
   }
   for (int i = 0; i < 3; i++) {
-    F[i] = y->aero_force[i] + y->thrust_force[i];
-    M[i] = y->aero_moment[i] + y->thrust_moment[i];
+    F[i] = y->aero.force[i] + y->thrust_force[i];
+    M[i] = y->aero.moment[i] + y->thrust_moment[i];
   }
 
   /* translational dynamics in body axes */
@@ -155,7 +122,7 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   double rhs[3] = {M[0] - (q * H[2] - r * H[1]), M[1] - (r * H[0] - p * H[2]), M[2] - (p * H[1] - q * H[0])};
   if (m->has_apparent_mass) {
     double acc[6];
-    apparent_mass_accelerations(ac, y->air.rho, (const double[3]){udot, vdot, wdot}, rhs, acc);
+    if (apparent_mass_accelerations(ac, y->air.rho, (const double[3]){udot, vdot, wdot}, rhs, acc)) return HQ_ENUMERIC;
     udot = acc[0], vdot = acc[1], wdot = acc[2];
     for (int i = 0; i < 3; i++) {
       wd[i] = acc[3 + i];
@@ -194,7 +161,7 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   y->nz = -F[2] / wg;
   y->climb_rate = -vd;
   if (yout) { /* nobody reads the angles of the local outputs: save the asin and atan2 */
-    y->gamma = asin(clampd(-vd / vt, -1.0, 1.0));
+    y->gamma = asin(hq_clamp(-vd / vt, -1.0, 1.0));
     y->track = atan2(ve, vn);
   }
   for (int i = 0; i < ac->nx; i++)

@@ -31,21 +31,9 @@
 
 #define DEG (M_PI / 180.0)
 
-/* derived outputs beyond the states (codes below zero; states use their index) */
-enum { OUT_NZ = -1, OUT_NY = -2, OUT_NX = -3, OUT_GAMMA = -4, OUT_MACH = -5, OUT_QBAR = -6, OUT_CLIMB = -7 };
-
-static const struct {
-  const char *name, *unit;
-  int code;
-} output_table[] = {
-    {"alpha", "rad", HQ_X_ALPHA}, {"beta", "rad", HQ_X_BETA},       {"VT", "m/s", HQ_X_VT},
-    {"nz", "g", OUT_NZ},          {"ny", "g", OUT_NY},              {"nx", "g", OUT_NX},
-    {"gamma", "rad", OUT_GAMMA},  {"p", "rad/s", HQ_X_P},           {"q", "rad/s", HQ_X_Q},
-    {"r", "rad/s", HQ_X_R},       {"phi", "rad", HQ_X_PHI},         {"theta", "rad", HQ_X_THETA},
-    {"psi", "rad", HQ_X_PSI},     {"altitude", "m", HQ_X_ALT},      {"mach", "", OUT_MACH},
-    {"qbar", "Pa", OUT_QBAR},     {"climb_rate", "m/s", OUT_CLIMB},
-};
-#define N_OUTPUT_TABLE (sizeof output_table / sizeof output_table[0])
+/* Outputs: a state (code = its index in the evaluation layout's rigid block) or a derived
+ * output of the dynamics' table (code = -1 - its hq_output). */
+#define DERIVED_CODE(k) (-1 - (int)(k))
 
 struct hq_linearizer {
   const hq_model *model;
@@ -359,23 +347,22 @@ hq_linearizer *hq_linearizer_alloc(const hq_aircraft *ac, const hq_linearize_opt
       hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: output name %zu is NULL", o);
       goto fail;
     }
-    int found = 0;
-    for (size_t t = 0; t < N_OUTPUT_TABLE && !found; t++)
-      if (strcmp(output_table[t].name, name) == 0) {
-        L->out_code[o] = output_table[t].code;
-        found = 1;
-        if (hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, output_table[t].unit, d)) goto fail;
-      }
-    int k = found ? -1 : find_cand(sc, ncs, name);
+    int found = 0, k = hq_output_find(name);
+    if (k >= 0) {
+      L->out_code[o] = DERIVED_CODE(k);
+      found = 1;
+      if (hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, hq_output_unit((hq_output)k), d)) goto fail;
+    }
+    k = found ? -1 : find_cand(sc, ncs, name);
     if (k >= 0) {
       L->out_code[o] = k;
       found = 1;
       if (hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, sc[k].unit, d)) goto fail;
     }
     if (!found) {
-      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0,
-                  "linearize: no output named '%s' (outputs: alpha beta VT nz ny nx gamma p q r phi theta psi "
-                  "altitude mach qbar climb_rate, or a state name)", name);
+      char list[256];
+      hq_output_list(list, sizeof list);
+      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: no output named '%s' (outputs: %s, or a state name)", name, list);
       goto fail;
     }
     for (size_t q = 0; q < o; q++)
@@ -429,18 +416,9 @@ fail:
   return NULL;
 }
 
-static double output_value(int code, const hq_outputs *y, const double *x)
+static double output_value(const hq_aircraft *ac, int code, const hq_outputs *y, const double *x)
 {
-  switch (code) {
-  case OUT_NZ: return y->nz;
-  case OUT_NY: return y->ny;
-  case OUT_NX: return y->nx;
-  case OUT_GAMMA: return y->gamma;
-  case OUT_MACH: return y->air.mach;
-  case OUT_QBAR: return y->air.qbar;
-  case OUT_CLIMB: return y->climb_rate;
-  default: return x[code];
-  }
+  return code < 0 ? hq_output_value(ac, (hq_output)(-1 - code), y) : x[code];
 }
 
 /* z = [evaluation x | pilot u] -> f = [selected x' | outputs] */
@@ -453,7 +431,7 @@ static hq_status lin_fn(void *ctx, const double *z, double *f, unsigned *flags)
   if (s) return s;
   if (y.range_flags) *flags |= HQ_JAC_OUT_OF_RANGE;
   for (size_t i = 0; i < L->n; i++) f[i] = L->xdot_full[L->cols[i]];
-  for (size_t o = 0; o < L->p; o++) f[L->n + o] = output_value(L->out_code[o], &y, z);
+  for (size_t o = 0; o < L->p; o++) f[L->n + o] = output_value(&L->acw, L->out_code[o], &y, z);
   return HQ_OK;
 }
 

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "hqkit/dynamics.h"
+#include "aero_program.h"
 
 /* Table inputs and "times" factors are mostly a variable, its magnitude, or a variable over
  * a constant ("alpha", "abs(beta)", "aileron / 20deg"): those are evaluated here without a
@@ -22,7 +22,7 @@ static inline double expr_value(const hq_expr *e, const double *vars)
 
 /* x: room for the table's inputs, from the caller (one buffer for all the terms). */
 static inline hq_status eval_factor(const hq_model *m, const hq_factor *f, const double *vars, double *x, double *y,
-                                    hq_outputs *out)
+                                    hq_aero_result *out)
 {
   double v = f->constant;
   if (f->table >= 0) {
@@ -64,7 +64,7 @@ static inline double input_value(const hq_aero_input *in, const double *vars)
 
 /* A lookup through hq_table_eval (outside the breakpoints, or not a fast kind), reporting
  * range flags and errors as eval_factor does. */
-static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double *y, hq_outputs *out)
+static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double *y, hq_aero_result *out)
 {
   double x[HQ_TABLE_MAXDIM];
   for (int d = 0; d < k->ndim; d++) x[d] = ax_x[k->axis[d]];
@@ -81,7 +81,7 @@ static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double
 /* The compiled form (model.h): every distinct table input located once, every distinct table
  * looked up once, every distinct "times" factor evaluated once, then the terms summed in their
  * order. The same operations as sum_terms, so the same bits. */
-static hq_status sum_compiled(const hq_aero_program *p, const double *vars, double *c, hq_outputs *out)
+static hq_status sum_compiled(const hq_aero_program *p, const double *vars, double *c, hq_aero_result *out)
 {
   double ax_x[HQ_AERO_MAX_AXES], ax_f[HQ_AERO_MAX_AXES];
   int ax_i[HQ_AERO_MAX_AXES];      /* cell; -1 for NaN */
@@ -174,7 +174,7 @@ static hq_status sum_compiled(const hq_aero_program *p, const double *vars, doub
 }
 
 /* Term by term, for a dataset without a compiled form. */
-static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double *vars, double *c, hq_outputs *out)
+static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double *vars, double *c, hq_aero_result *out)
 {
   double x[HQ_TABLE_MAXDIM];
   for (int i = 0; i < ds->nterms; i++) {
@@ -188,12 +188,12 @@ static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double
   return HQ_OK;
 }
 
-hq_status hq_aero_eval(const hq_aircraft *ac, const hq_air *air, const double *deflection, hq_outputs *out)
+hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
+                       const double *deflection, hq_aero_result *out)
 {
-  const hq_model *m = ac->model;
-  double vars[HQ_AV_NFIXED + HQ_AC_MAX_EFFECTORS + HQ_AC_MAX_CONFIG];
+  double vars[HQ_AV_NFIXED + HQ_MODEL_MAX_EFFECTORS + HQ_MODEL_MAX_CONFIG];
   double d[3];
-  for (int i = 0; i < 3; i++) d[i] = m->aero_ref[i] - ac->mass.cg[i];
+  for (int i = 0; i < 3; i++) d[i] = m->aero_ref[i] - cg[i];
   /* The airflow the data see: at the CG, or, when their rates are rotations about the reference
    * point (rotation_centre: reference_point), at that point, v_ref = v_cg + w x (r_ref - r_cg);
    * the coefficients are then scaled by (V_ref / V)^2 so that they multiply the CG's qbar. */
@@ -223,12 +223,12 @@ hq_status hq_aero_eval(const hq_aircraft *ac, const hq_air *air, const double *d
   vars[HQ_AV_Q] = air->q;
   vars[HQ_AV_R] = air->r;
   for (int k = 0; k < m->neffectors; k++) vars[HQ_AV_NFIXED + k] = deflection[k];
-  for (int k = 0; k < m->nconfig; k++) vars[HQ_AV_NFIXED + m->neffectors + k] = ac->config[k];
+  for (int k = 0; k < m->nconfig; k++) vars[HQ_AV_NFIXED + m->neffectors + k] = config[k];
 
   out->range_flags = 0;
   out->range_table = -1;
   double c[HQ_NCOEFF] = {0};
-  const hq_dataset *ds = &m->datasets[ac->dataset];
+  const hq_dataset *ds = &m->datasets[dataset];
   hq_status s = ds->compiled ? sum_compiled(ds->compiled, vars, c, out) : sum_terms(m, ds, vars, c, out);
   if (s) return s;
   if (q_scale != 1.0)
@@ -261,9 +261,9 @@ hq_status hq_aero_eval(const hq_aircraft *ac, const hq_air *air, const double *d
   out->coeff[HQ_CN] = cb[HQ_CN] + dxF[2] / m->b;
 
   double qS = air->qbar * m->S;
-  for (int i = 0; i < 3; i++) out->aero_force[i] = qS * out->coeff[i];
-  out->aero_moment[0] = qS * m->b * out->coeff[HQ_CL_ROLL];
-  out->aero_moment[1] = qS * m->c * out->coeff[HQ_CM];
-  out->aero_moment[2] = qS * m->b * out->coeff[HQ_CN];
+  for (int i = 0; i < 3; i++) out->force[i] = qS * out->coeff[i];
+  out->moment[0] = qS * m->b * out->coeff[HQ_CL_ROLL];
+  out->moment[1] = qS * m->c * out->coeff[HQ_CM];
+  out->moment[2] = qS * m->b * out->coeff[HQ_CN];
   return HQ_OK;
 }

@@ -3,7 +3,7 @@
 #include <math.h>
 
 #include "hqkit/atmos.h"
-#include "hqkit/dynamics.h"
+#include "hqkit/model.h"
 
 /* Stevens & Lewis F-16 model atmosphere (their ADC routine; constants.csv of the reference
  * data): tfac = 1 - 0.703e-5 h[ft]; T = 519 tfac degR (390 degR at and above 35 000 ft);

@@ -3,17 +3,16 @@
 #ifndef HQKIT_MODEL_LOAD_H
 #define HQKIT_MODEL_LOAD_H
 
-#include "hqkit/aircraft.h"
 #include "hqkit/model.h"
 #include "hqkit/units.h"
 #include "hqkit/yaml_doc.h"
 
-/* Fixed maxima; the loader rejects models beyond them (so evaluation needs no allocation). */
-#define HQ_MAX_ENGINES HQ_AC_MAX_ENGINES
-#define HQ_MAX_EFFECTORS HQ_AC_MAX_EFFECTORS
-#define HQ_MAX_INPUTS HQ_AC_MAX_INPUTS
-#define HQ_MAX_CONFIG HQ_AC_MAX_CONFIG
-#define HQ_MAX_TERMS 1024  /* a second-order VLM build-up of a many-surface aircraft has some 300 */
+/* The model's fixed maxima (hqkit/model.h), as the loader names them. */
+#define HQ_MAX_ENGINES HQ_MODEL_MAX_ENGINES
+#define HQ_MAX_EFFECTORS HQ_MODEL_MAX_EFFECTORS
+#define HQ_MAX_INPUTS HQ_MODEL_MAX_INPUTS
+#define HQ_MAX_CONFIG HQ_MODEL_MAX_CONFIG
+#define HQ_MAX_TERMS HQ_MODEL_MAX_TERMS
 
 typedef struct {
   hq_ydoc *doc;

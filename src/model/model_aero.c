@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "aero_program.h"
 #include "load.h"
 
 static const char *const body_names[HQ_NCOEFF] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};

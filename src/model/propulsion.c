@@ -2,8 +2,7 @@
 /* Engine thrust laws and engine dynamics. */
 #include <math.h>
 
-#include "hqkit/dynamics.h"
-#include "propulsion.h"
+#include "hqkit/model.h"
 
 /* Stevens & Lewis F-16 engine (their TGEAR, PDOT, RTAU and THRUST routines; README of the
  * reference data): throttle gearing, power lag, and thrust from idle/mil/max tables. */
@@ -13,7 +12,7 @@ static const struct {
   double rtau_dp_low, rtau_dp_high, rtau_slow, rtau_a, rtau_b;
 } f16 = {0.77, 64.94, 217.38, 117.38, 50.0, 5.0, 60.0, 40.0, 25.0, 50.0, 0.1, 1.9, 0.036};
 
-double hq_f16_commanded_power(double throttle)
+static double f16_commanded_power(double throttle)
 {
   return throttle <= f16.gear_knee ? f16.gear_low * throttle : f16.gear_high_a * throttle - f16.gear_high_b;
 }
@@ -25,7 +24,7 @@ static double rtau(double dp)
   return f16.rtau_a - f16.rtau_b * dp;
 }
 
-double hq_f16_power_rate(double power, double cpow)
+static double f16_power_rate(double power, double cpow)
 {
   double p2, inv_tau;
   if (cpow >= f16.mil_power) {
@@ -70,11 +69,9 @@ static int thrust_tables_shared(const hq_model *m, const hq_engine *en, const hq
   return 1;
 }
 
-double hq_engine_thrust(const hq_aircraft *ac, int e, double state, const hq_air *air, unsigned *range)
+double hq_engine_thrust(const hq_model *m, int e, double state, const hq_air *air, unsigned *range)
 {
-  const hq_model *m = ac->model;
   const hq_engine *en = &m->engines[e];
-  if (ac->engine_failed & (1u << e)) return 0.0;
   if (en->thrust_model == HQ_THRUST_LAPSE) {
     /* state: throttle fraction 0..1 of maximum thrust; p_t isentropic total pressure */
     double M = air->mach;
@@ -95,17 +92,17 @@ double hq_engine_thrust(const hq_aircraft *ac, int e, double state, const hq_air
   return idle + (top - idle) * state;
 }
 
-double hq_engine_steady_state(const hq_aircraft *ac, int e, double throttle)
+double hq_engine_steady_state(const hq_model *m, int e, double throttle)
 {
-  const hq_engine *en = &ac->model->engines[e];
-  return en->f16_throttle_law ? hq_f16_commanded_power(throttle) : throttle;
+  const hq_engine *en = &m->engines[e];
+  return en->f16_throttle_law ? f16_commanded_power(throttle) : throttle;
 }
 
-double hq_engine_state_rate(const hq_aircraft *ac, int e, double state, double throttle)
+double hq_engine_state_rate(const hq_model *m, int e, double state, double throttle)
 {
-  const hq_engine *en = &ac->model->engines[e];
+  const hq_engine *en = &m->engines[e];
   switch (en->dynamics) {
-  case HQ_ENGINE_F16_POWER: return hq_f16_power_rate(state, hq_f16_commanded_power(throttle));
+  case HQ_ENGINE_F16_POWER: return f16_power_rate(state, f16_commanded_power(throttle));
   case HQ_ENGINE_FIRST_ORDER: return (throttle - state) / en->tau;
   default: return 0.0;
   }

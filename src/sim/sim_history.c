@@ -54,6 +54,7 @@ static hq_sim_quantity quantity_of(const char *si_unit)
   static const struct { const char *u; hq_sim_quantity q; } map[] = {
     {"rad", HQ_SIM_Q_ANGLE}, {"rad/s", HQ_SIM_Q_RATE}, {"m", HQ_SIM_Q_LENGTH}, {"m/s", HQ_SIM_Q_SPEED},
     {"N", HQ_SIM_Q_FORCE},   {"Pa", HQ_SIM_Q_PRESSURE}, {"percent", HQ_SIM_Q_PERCENT}, {"s", HQ_SIM_Q_TIME},
+    {"g", HQ_SIM_Q_LOAD},
   };
   for (size_t i = 0; si_unit && i < sizeof map / sizeof map[0]; i++)
     if (strcmp(si_unit, map[i].u) == 0) return map[i].q;
@@ -87,12 +88,9 @@ void hq_sim_make_channels(hq_sim *s)
     hq_aircraft_state_name(ac, i, name, sizeof name, &unit);
     add(s, name, "", quantity_of(unit), HQ_SIM_SRC_STATE, i);
   }
-  add(s, "gamma", "", HQ_SIM_Q_ANGLE, HQ_SIM_SRC_GAMMA, 0);
-  add(s, "nz", "", HQ_SIM_Q_LOAD, HQ_SIM_SRC_NZ, 0);
-  add(s, "ny", "", HQ_SIM_Q_LOAD, HQ_SIM_SRC_NY, 0);
-  add(s, "mach", "", HQ_SIM_Q_NONE, HQ_SIM_SRC_MACH, 0);
-  add(s, "qbar", "", HQ_SIM_Q_PRESSURE, HQ_SIM_SRC_QBAR, 0);
-  add(s, "thrust", "", HQ_SIM_Q_FORCE, HQ_SIM_SRC_THRUST, 0);
+  for (int k = 0; k < HQ_NOUTPUTS; k++)
+    if (hq_output_in_history((hq_output)k))
+      add(s, hq_output_name((hq_output)k), "", quantity_of(hq_output_unit((hq_output)k)), HQ_SIM_SRC_OUTPUT, k);
   for (int e = 0; e < m->nengines; e++) {
     int st = ac->engine_state[e];
     if (st >= 0) {
@@ -118,16 +116,7 @@ double hq_sim_channel_value(const hq_sim *s, const hq_sim_channel *c, double t, 
   switch (c->source) {
   case HQ_SIM_SRC_TIME: return t;
   case HQ_SIM_SRC_STATE: return x[c->index];
-  case HQ_SIM_SRC_GAMMA: return y->gamma;
-  case HQ_SIM_SRC_NZ: return y->nz;
-  case HQ_SIM_SRC_NY: return y->ny;
-  case HQ_SIM_SRC_MACH: return y->air.mach;
-  case HQ_SIM_SRC_QBAR: return y->air.qbar;
-  case HQ_SIM_SRC_THRUST: {
-    double T = 0;
-    for (int e = 0; e < s->ac.model->nengines; e++) T += y->thrust[e];
-    return T;
-  }
+  case HQ_SIM_SRC_OUTPUT: return hq_output_value(&s->ac, (hq_output)c->index, y);
   case HQ_SIM_SRC_ENGINE_THRUST: return y->thrust[c->index];
   case HQ_SIM_SRC_DEFLECTION: return y->deflection[c->index];
   case HQ_SIM_SRC_INPUT: return u[c->index];

@@ -60,29 +60,6 @@ void hq_sim_inputs_at(const hq_sim *s, const double *u0, double t, double *u)
   for (int k = 0; k < s->ninputs; k++) u[s->in[k].input] += hq_sim_input_value(&s->in[k], t);
 }
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
-
-void hq_sim_settle(const hq_aircraft *ac, const double *u, double *x)
-{
-  const hq_model *m = ac->model;
-  for (int e = 0; e < m->nengines; e++) {
-    if (ac->engine_state[e] < 0) continue;
-    double thr = 0;
-    for (int i = 0; i < m->ninputs; i++)
-      if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) thr += u[i];
-    x[ac->engine_state[e]] = hq_engine_steady_state(ac, e, clampd(thr, 0.0, 1.0));
-  }
-  for (int k = 0; k < m->neffectors; k++) {
-    int st = ac->effector_state[k];
-    if (st < 0) continue;
-    const hq_effector *e = &m->effectors[k];
-    double c = 0;
-    for (int i = 0; i < e->ninputs; i++) c += e->gain[i] * u[e->input[i]];
-    x[st] = clampd(c, e->min, e->max);
-    if (e->order == HQ_ACT_SECOND_ORDER) x[st + 1] = 0.0;
-  }
-}
-
 hq_status hq_sim_add_input(hq_sim *s, const hq_sim_input *in, hq_diag *d)
 {
   if (!in || in->input < 0 || in->input >= s->ac.nu)

@@ -14,7 +14,7 @@ static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > 
 static double lift_coeff(const hq_trim_problem *p)
 {
   double a = p->y.air.alpha;
-  return -p->y.coeff[HQ_CZ] * cos(a) + p->y.coeff[HQ_CX] * sin(a);
+  return -p->y.aero.coeff[HQ_CZ] * cos(a) + p->y.aero.coeff[HQ_CX] * sin(a);
 }
 
 /* Secant iterations on unknown j so that f(z) = target; f is a lift coefficient (which = -1)

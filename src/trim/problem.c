@@ -138,10 +138,13 @@ static hq_status resolve_axis(hq_trim_problem *p, int axis, hq_diag *d)
 }
 
 /* Bounds of an axis: each input's range, and the stops of the effectors it drives
- * (exact for an effector driven by this input alone; mixed effectors are checked at the end). */
+ * (exact for an effector driven by this input alone through a linear law; mixed effectors are
+ * checked at the end). */
 static void axis_bounds(const hq_trim_problem *p, int axis, double *lo, double *hi)
 {
   const hq_model *m = p->ac.model;
+  double G[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS];
+  hq_control_gains(&p->ac, G); /* the control law's, so a law in the slot bounds its own inputs */
   *lo = -INFINITY;
   *hi = INFINITY;
   for (int g = 0; g < p->ngang[axis]; g++) {
@@ -150,10 +153,10 @@ static void axis_bounds(const hq_trim_problem *p, int axis, double *lo, double *
     if (m->inputs[i].max < *hi) *hi = m->inputs[i].max;
     for (int k = 0; k < m->neffectors; k++) {
       const hq_effector *e = &m->effectors[k];
-      double gain = 0;
-      for (int j = 0; j < e->ninputs; j++)
-        if (e->input[j] == i) gain += e->gain[j];
-      if (e->ninputs != 1 || gain == 0) continue;
+      double gain = G[k][i];
+      int ndriving = 0;
+      for (int j = 0; j < p->ac.nu; j++) ndriving += G[k][j] != 0;
+      if (ndriving != 1 || gain == 0) continue;
       double a = e->min / gain, b = e->max / gain;
       if (a > b) { double t = a; a = b; b = t; }
       if (a > *lo) *lo = a;
@@ -343,17 +346,6 @@ hq_status hq_trim_set_speed(hq_trim_problem *p, double vt, hq_diag *d)
   return HQ_OK;
 }
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
-
-/* Throttle of engine e from the pilot inputs (as the equations of motion combine them). */
-static double engine_throttle(const hq_model *m, int e, const double *u)
-{
-  double t = 0;
-  for (int i = 0; i < m->ninputs; i++)
-    if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) t += u[i];
-  return clampd(t, 0.0, 1.0);
-}
-
 hq_status hq_trim_eval(hq_trim_problem *p, const double *z, double *r)
 {
   const hq_aircraft *ac = &p->ac;
@@ -390,17 +382,7 @@ hq_status hq_trim_eval(hq_trim_problem *p, const double *z, double *r)
     if (j < 0) continue;
     for (int k = 0; k < p->ngang[a]; k++) u[p->gang[a][k]] = z[j];
   }
-  /* engines and actuators settled at their inputs */
-  for (int e = 0; e < m->nengines; e++)
-    if (ac->engine_state[e] >= 0) x[ac->engine_state[e]] = hq_engine_steady_state(ac, e, engine_throttle(m, e, u));
-  for (int k = 0; k < m->neffectors; k++) {
-    int s = ac->effector_state[k];
-    if (s < 0) continue;
-    const hq_effector *ef = &m->effectors[k];
-    double c = 0;
-    for (int i = 0; i < ef->ninputs; i++) c += ef->gain[i] * u[ef->input[i]];
-    x[s] = clampd(c, ef->min, ef->max);
-  }
+  hq_control_settle(ac, u, x); /* engines and actuators settled at their inputs */
   p->nevals++;
   hq_status s = hq_dynamics_eval(ac, x, u, p->xdot, &p->y);
   if (s) return s;

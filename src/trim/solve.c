@@ -256,10 +256,11 @@ static void fill_result(hq_trim_problem *p, hq_trim_result *res, const double *r
     format_value(v, sizeof v, p->unit[j], p->z[j]);
     snprintf(res->limited[res->nlimited++], sizeof res->limited[0], "%s at %s limit", p->name[j], v);
   }
+  double cmd[HQ_AC_MAX_EFFECTORS];
+  hq_control_commands(&p->ac, p->u, p->x, cmd);
   for (int e = 0; e < m->neffectors; e++) {
     const hq_effector *ef = &m->effectors[e];
-    double c = 0;
-    for (int i = 0; i < ef->ninputs; i++) c += ef->gain[i] * p->u[ef->input[i]];
+    double c = cmd[e];
     int direct = 0;  /* already reported as its own input */
     for (int j = 0; j < p->n; j++)
       if (res->unknown[j].on_limit && strcmp(p->name[j], ef->name) == 0) direct = 1;

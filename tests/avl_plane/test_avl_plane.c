@@ -386,7 +386,7 @@ int main(int argc, char **argv)
       memcpy(xq, tr.x, sizeof xq);
       xq[HQ_X_Q] += sgn ? dq : -dq;
       if (hq_dynamics_eval(&ac, xq, tr.u, xd, &yq) != HQ_OK) die("eval", &d);
-      memcpy(cq[sgn], yq.coeff, sizeof cq[sgn]);
+      memcpy(cq[sgn], yq.aero.coeff, sizeof cq[sgn]);
     }
     double cxq = (cq[1][0] - cq[0][0]) / (2 * dqhat), cmq = (cq[1][4] - cq[0][4]) / (2 * dqhat);
     printf("model at the trim: CX_q %.5f (lattice at the trim elevator %.5f), Cm_q %.4f (%.4f)\n", cxq,

@@ -216,7 +216,7 @@ static void trim_point(const hq_aircraft *ac, double *x, double *u)
   x[HQ_X_ALPHA] = x[HQ_X_THETA] = 0.03691;
   u[hq_model_input(m, "throttle")] = 0.1385;
   u[hq_model_input(m, "elevator")] = -0.7588 * DEG;
-  x[ac->engine_state[0]] = hq_engine_steady_state(ac, 0, 0.1385);
+  x[ac->engine_state[0]] = hq_engine_steady_state(ac->model, 0, 0.1385);
   x[ac->effector_state[hq_model_effector(m, "elevator")]] = -0.7588 * DEG;
 }
 

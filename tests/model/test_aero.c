@@ -20,8 +20,8 @@ static void coeffs(const hq_aircraft *ac, double vt, double alpha, double beta, 
 {
   hq_air air;
   CHECK(hq_air_data(ac->model, vt, alpha, beta, alt, p, q, r, &air, NULL) == HQ_OK);
-  CHECK(hq_aero_eval(ac, &air, defl, y) == HQ_OK);
-  y->air = air;  /* hq_aero_eval fills the aerodynamic outputs only */
+  CHECK(hq_aircraft_aero_eval(ac, &air, defl, &y->aero) == HQ_OK);
+  y->air = air;  /* the aerodynamics fill only y->aero */
 }
 
 /* models/f16/f16.yaml, numbers as written there, converted by hand. */
@@ -70,27 +70,27 @@ static void test_cg_transfer_f16(const hq_model *m)
   hq_outputs y35, y30, y38;
   double vt = 500 * FT, alt = 10000 * FT;
   coeffs(&ac, vt, 10 * DEG, 5 * DEG, alt, 0.2, 0.1, -0.1, defl, &y35);
-  for (int i = 0; i < 6; i++) CHECK_ABS(y35.coeff[i], y35.coeff_ref[i], 1e-15);  /* CG at the reference */
+  for (int i = 0; i < 6; i++) CHECK_ABS(y35.aero.coeff[i], y35.aero.coeff_ref[i], 1e-15);  /* CG at the reference */
   CHECK(hq_aircraft_set_cg_mac(&ac, 0.30, &d) == HQ_OK);
   CHECK_ABS(hq_aircraft_cg_mac(&ac), 0.30, 1e-14);
   coeffs(&ac, vt, 10 * DEG, 5 * DEG, alt, 0.2, 0.1, -0.1, defl, &y30);
   CHECK(hq_aircraft_set_cg_mac(&ac, 0.38, &d) == HQ_OK);
   coeffs(&ac, vt, 10 * DEG, 5 * DEG, alt, 0.2, 0.1, -0.1, defl, &y38);
   double cbar = 11.32, b = 30;
-  for (int i = 0; i < 6; i++) CHECK_ABS(y30.coeff_ref[i], y35.coeff_ref[i], 1e-15);
-  CHECK_ABS(y30.coeff[HQ_CX], y35.coeff[HQ_CX], 1e-15);
-  CHECK_ABS(y30.coeff[HQ_CY], y35.coeff[HQ_CY], 1e-15);
-  CHECK_ABS(y30.coeff[HQ_CZ], y35.coeff[HQ_CZ], 1e-15);
-  CHECK_ABS(y30.coeff[HQ_CL_ROLL], y35.coeff[HQ_CL_ROLL], 1e-15);
-  CHECK_ABS(y30.coeff[HQ_CM], y35.coeff_ref[HQ_CM] + y35.coeff[HQ_CZ] * (0.35 - 0.30), 1e-13);
-  CHECK_ABS(y30.coeff[HQ_CN], y35.coeff_ref[HQ_CN] - y35.coeff[HQ_CY] * (0.35 - 0.30) * cbar / b, 1e-13);
-  CHECK_ABS(y38.coeff[HQ_CM], y35.coeff_ref[HQ_CM] + y35.coeff[HQ_CZ] * (0.35 - 0.38), 1e-13);
-  CHECK_ABS(y38.coeff[HQ_CN], y35.coeff_ref[HQ_CN] - y35.coeff[HQ_CY] * (0.35 - 0.38) * cbar / b, 1e-13);
+  for (int i = 0; i < 6; i++) CHECK_ABS(y30.aero.coeff_ref[i], y35.aero.coeff_ref[i], 1e-15);
+  CHECK_ABS(y30.aero.coeff[HQ_CX], y35.aero.coeff[HQ_CX], 1e-15);
+  CHECK_ABS(y30.aero.coeff[HQ_CY], y35.aero.coeff[HQ_CY], 1e-15);
+  CHECK_ABS(y30.aero.coeff[HQ_CZ], y35.aero.coeff[HQ_CZ], 1e-15);
+  CHECK_ABS(y30.aero.coeff[HQ_CL_ROLL], y35.aero.coeff[HQ_CL_ROLL], 1e-15);
+  CHECK_ABS(y30.aero.coeff[HQ_CM], y35.aero.coeff_ref[HQ_CM] + y35.aero.coeff[HQ_CZ] * (0.35 - 0.30), 1e-13);
+  CHECK_ABS(y30.aero.coeff[HQ_CN], y35.aero.coeff_ref[HQ_CN] - y35.aero.coeff[HQ_CY] * (0.35 - 0.30) * cbar / b, 1e-13);
+  CHECK_ABS(y38.aero.coeff[HQ_CM], y35.aero.coeff_ref[HQ_CM] + y35.aero.coeff[HQ_CZ] * (0.35 - 0.38), 1e-13);
+  CHECK_ABS(y38.aero.coeff[HQ_CN], y35.aero.coeff_ref[HQ_CN] - y35.aero.coeff[HQ_CY] * (0.35 - 0.38) * cbar / b, 1e-13);
   /* the shift is not trivially zero at this state */
-  CHECK(fabs(y30.coeff[HQ_CM] - y35.coeff[HQ_CM]) > 1e-3);
+  CHECK(fabs(y30.aero.coeff[HQ_CM] - y35.aero.coeff[HQ_CM]) > 1e-3);
   /* the moment itself: M_cg = M_ref + (x_ref - x_cg) x F; pitch: -dx * Z with dx = x_ref - x_cg */
   double dx = m->aero_ref[0] - hq_model_mac_x(m, 0.38);
-  CHECK_REL(y38.aero_moment[1], y38.air.qbar * m->S * m->c * y35.coeff_ref[HQ_CM] - dx * y38.aero_force[2], 1e-12, 1e-9);
+  CHECK_REL(y38.aero.moment[1], y38.air.qbar * m->S * m->c * y35.aero.coeff_ref[HQ_CM] - dx * y38.aero.force[2], 1e-12, 1e-9);
 }
 
 /* The constructed box model: CZ = -0.5, CY = 0.1, Cm = 0.01, Cn = 0.002 about 0.25 MAC; CG
@@ -111,10 +111,10 @@ static void test_cg_transfer_box(void)
   double defl[HQ_AC_MAX_EFFECTORS] = {0};
   hq_outputs y;
   coeffs(&ac, 100, 0, 0, 0, 0, 0, 0, defl, &y);
-  CHECK_ABS(y.coeff[HQ_CM], 0.035, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CN], 0.003, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CL_ROLL], 0, 1e-15);
-  CHECK_ABS(y.coeff_ref[HQ_CM], 0.01, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CM], 0.035, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CN], 0.003, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CL_ROLL], 0, 1e-15);
+  CHECK_ABS(y.aero.coeff_ref[HQ_CM], 0.01, 1e-15);
   hq_model_free(m);
 }
 
@@ -140,22 +140,22 @@ static void test_stability_axes(void)
   hq_outputs y;
   double a = 10 * DEG;
   coeffs(&ac, 100, a, 0, 0, 0, 0, 0, defl, &y);
-  CHECK_ABS(y.coeff_ref[HQ_CX], 0.05, 1e-15);   /* as given, in the model's axes */
-  CHECK_ABS(y.coeff_ref[HQ_CZ], 0.8, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CX], -0.05 * cos(a) + 0.8 * sin(a), 1e-15);
-  CHECK_ABS(y.coeff[HQ_CZ], -0.05 * sin(a) - 0.8 * cos(a), 1e-15);
-  CHECK_ABS(y.coeff[HQ_CX], 0.08967815, 1e-8);
-  CHECK_ABS(y.coeff[HQ_CZ], -0.79652861, 1e-8);
-  CHECK_ABS(y.coeff[HQ_CY], 0.02, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CM], -0.02, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CL_ROLL], 0.00932713, 1e-8);
-  CHECK_ABS(y.coeff[HQ_CN], 0.00469091, 1e-8);
+  CHECK_ABS(y.aero.coeff_ref[HQ_CX], 0.05, 1e-15);   /* as given, in the model's axes */
+  CHECK_ABS(y.aero.coeff_ref[HQ_CZ], 0.8, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CX], -0.05 * cos(a) + 0.8 * sin(a), 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CZ], -0.05 * sin(a) - 0.8 * cos(a), 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CX], 0.08967815, 1e-8);
+  CHECK_ABS(y.aero.coeff[HQ_CZ], -0.79652861, 1e-8);
+  CHECK_ABS(y.aero.coeff[HQ_CY], 0.02, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CM], -0.02, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CL_ROLL], 0.00932713, 1e-8);
+  CHECK_ABS(y.aero.coeff[HQ_CN], 0.00469091, 1e-8);
   /* alpha = 0: the axes coincide, CX = -CD, CZ = -CL */
   coeffs(&ac, 100, 0, 0, 0, 0, 0, 0, defl, &y);
-  CHECK_ABS(y.coeff[HQ_CX], -0.05, 1e-15);
-  CHECK_ABS(y.coeff[HQ_CZ], -0.8, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CX], -0.05, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CZ], -0.8, 1e-15);
   /* body forces are qbar S times the body coefficients */
-  CHECK_REL(y.aero_force[2], y.air.qbar * m->S * -0.8, 1e-15, 0);
+  CHECK_REL(y.aero.force[2], y.air.qbar * m->S * -0.8, 1e-15, 0);
   hq_model_free(m);
 }
 
@@ -201,9 +201,9 @@ static void test_datasets(void)
     hq_outputs y;
     coeffs(&ac, 100, 5 * DEG, 0, 0, 0, 0, 0, defl, &y);
     for (int i = 0; i < 6; i++) {
-      if (fabs(y.coeff_ref[i] - want[k][i]) > 1e-15)
-        fprintf(stderr, "dataset %s, coefficient %d: %.15g, want %.15g\n", names[k], i, y.coeff_ref[i], want[k][i]);
-      CHECK_ABS(y.coeff_ref[i], want[k][i], 1e-15);
+      if (fabs(y.aero.coeff_ref[i] - want[k][i]) > 1e-15)
+        fprintf(stderr, "dataset %s, coefficient %d: %.15g, want %.15g\n", names[k], i, y.aero.coeff_ref[i], want[k][i]);
+      CHECK_ABS(y.aero.coeff_ref[i], want[k][i], 1e-15);
     }
   }
   hq_model_free(m);

@@ -70,7 +70,7 @@ static void test_heave_pitch(const hq_model *m, const hq_model *plain)
   CHECK(hq_dynamics_eval(&ac0, x, u, xd0, &y0) == HQ_OK);
   double rho = y.air.rho, g = 9.80665, mass = 5000, Iyy = 20000;
   CHECK_REL(rho, 1.225, 1e-5, 0);
-  double Fz = y.aero_force[2], M = y.aero_moment[1];
+  double Fz = y.aero.force[2], M = y.aero.moment[1];
   CHECK_REL(Fz, -4900, 1e-5, 0);
   CHECK_REL(M, 2450, 1e-5, 0);
   double a11 = mass + 40 * rho, a12 = -80 * rho, a22 = Iyy + 160 * rho, b1 = mass * g + Fz, b2 = M;
@@ -99,7 +99,7 @@ static void test_heave_pitch(const hq_model *m, const hq_model *plain)
   CHECK(hq_dynamics_eval(&ac, x, u, xd, &y) == HQ_OK);
   CHECK_REL(y.air.rho, 0.73643, 1e-5, 0);
   rho = y.air.rho;
-  Fz = y.aero_force[2], M = y.aero_moment[1];
+  Fz = y.aero.force[2], M = y.aero.moment[1];
   double gl = g; /* the model's gravity is constant */
   a11 = mass + 40 * rho, a12 = -80 * rho, a22 = Iyy + 160 * rho, b1 = mass * gl + Fz, b2 = M;
   det = a11 * a22 - a12 * a12;

@@ -95,7 +95,7 @@ static void test_pure_roll(void)
   state(x, 100, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   CHECK(hq_dynamics_eval(&AC, x, u, xd, &y) == HQ_OK);
   double L = y.air.qbar * S * B * 0.01, D = IXX * IZZ - IXZ * IXZ;
-  CHECK_REL(y.aero_moment[0], L, 1e-12, 0);
+  CHECK_REL(y.aero.moment[0], L, 1e-12, 0);
   CHECK_REL(xd[HQ_X_P], IZZ * L / D, 1e-12, 0);
   CHECK_REL(xd[HQ_X_R], IXZ * L / D, 1e-12, 0);
   CHECK_ABS(xd[HQ_X_Q], 0, 1e-15);
@@ -394,13 +394,13 @@ static void test_ranges(void)
   state(x, 100, 5 * DEG, 0, 0, 0, 0, 0, 0, 0, 0);
   CHECK(hq_dynamics_eval(&AC, x, u, xd, &y) == HQ_OK);
   CHECK(y.range_flags == 0 && y.range_table == -1);
-  CHECK_ABS(y.coeff[HQ_CZ], -0.25, 1e-15);   /* halfway between 0 and -0.5 */
+  CHECK_ABS(y.aero.coeff[HQ_CZ], -0.25, 1e-15);   /* halfway between 0 and -0.5 */
   /* alpha 25 deg: held at the end value -1, and recorded */
   x[HQ_X_ALPHA] = 25 * DEG;
   CHECK(hq_dynamics_eval(&AC, x, u, xd, &y) == HQ_OK);
   CHECK(y.range_flags != 0);
   CHECK(y.range_table == tz);
-  CHECK_ABS(y.coeff[HQ_CZ], -1, 1e-15);
+  CHECK_ABS(y.aero.coeff[HQ_CZ], -1, 1e-15);
   /* Mach 0.95 on the "error" table: the evaluation fails and names the table */
   x[HQ_X_ALPHA] = 0;
   hq_air air;

@@ -42,27 +42,27 @@ int main(void)
   double ur = u, vr = v + 2 * r, wr = w - 2 * q, Vr = sqrt(ur * ur + vr * vr + wr * wr);
   double ar = atan2(wr, ur), br = asin(vr / Vr), k = (Vr * Vr) / (V * V);
   double cz = k * (-5 * ar - 3 * q * c / (2 * Vr)), cy = k * (-br);
-  CHECK_REL(y.coeff[2], cz, 1e-12, 0);
-  CHECK_REL(y.coeff[1], cy, 1e-12, 0);
-  CHECK_REL(y.coeff[4], -2 * cz / c, 1e-12, 0);      /* Cm about the CG: -d_x CZ / c */
-  CHECK_REL(y.coeff[5], 2 * cy / 10.0, 1e-12, 0);    /* Cn about the CG: d_x CY / b */
+  CHECK_REL(y.aero.coeff[2], cz, 1e-12, 0);
+  CHECK_REL(y.aero.coeff[1], cy, 1e-12, 0);
+  CHECK_REL(y.aero.coeff[4], -2 * cz / c, 1e-12, 0);      /* Cm about the CG: -d_x CZ / c */
+  CHECK_REL(y.aero.coeff[5], 2 * cy / 10.0, 1e-12, 0);    /* Cn about the CG: d_x CY / b */
   /* at the CG: the plain angles */
-  CHECK_REL(yc.coeff[2], -5 * a - 3 * q * c / (2 * V), 1e-12, 0);
-  CHECK_REL(yc.coeff[1], -b, 1e-12, 0);
+  CHECK_REL(yc.aero.coeff[2], -5 * a - 3 * q * c / (2 * V), 1e-12, 0);
+  CHECK_REL(yc.aero.coeff[1], -b, 1e-12, 0);
   /* the rotation about the reference point adds the pitch-rate lift of the 2 m arm:
    * dCZ/dq_hat = -3 + (-5) (-2 d_x / c) = -3 + 10 (d_x / c = 1) to first order */
   hq_outputs y1, y2;
   double dqh = 1e-5, dq = dqh * 2 * V / c;
   eval(m, V, 0, 0, dq, 0, &y1);
   eval(m, V, 0, 0, -dq, 0, &y2);
-  CHECK_REL((y1.coeff[2] - y2.coeff[2]) / (2 * dqh), -3 + 10, 1e-6, 0);
+  CHECK_REL((y1.aero.coeff[2] - y2.aero.coeff[2]) / (2 * dqh), -3 + 10, 1e-6, 0);
   eval(mc, V, 0, 0, dq, 0, &y1);
   eval(mc, V, 0, 0, -dq, 0, &y2);
-  CHECK_REL((y1.coeff[2] - y2.coeff[2]) / (2 * dqh), -3, 1e-9, 0);
+  CHECK_REL((y1.aero.coeff[2] - y2.aero.coeff[2]) / (2 * dqh), -3, 1e-9, 0);
   /* steady straight flight: the same bits */
   eval(m, V, a, b, 0, 0, &y);
   eval(mc, V, a, b, 0, 0, &yc);
-  for (int i = 0; i < 6; i++) CHECK(y.coeff[i] == yc.coeff[i]);
+  for (int i = 0; i < 6; i++) CHECK(y.aero.coeff[i] == yc.aero.coeff[i]);
   hq_model_free(m);
   hq_model_free(mc);
   CHECK_DONE();

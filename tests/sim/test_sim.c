@@ -27,7 +27,7 @@ static void nominal_trim(void)
   x_trim[HQ_X_ALPHA] = x_trim[HQ_X_THETA] = 0.03691;
   u_trim[i_thr] = 0.1385;
   u_trim[i_el] = -0.7588 * DEG;
-  hq_sim_settle(&ac, u_trim, x_trim);
+  hq_control_settle(&ac, u_trim, x_trim);
 }
 
 static hq_sim *make(hq_sim_method method, double dt, double t_end, int decimation)

@@ -249,7 +249,7 @@ static void test_twin_engine_out(hq_trim_result *r)
   CHECK_ABS(r->out.thrust[0], 0.0, 0.0);
   CHECK(r->out.thrust[1] > 0);
   CHECK(fabs(r->out.thrust_moment[2]) > 1e5);                     /* N m, 5.5 m arm */
-  CHECK_REL(r->out.aero_moment[2], -r->out.thrust_moment[2], 1e-8, 1e-6);
+  CHECK_REL(r->out.aero.moment[2], -r->out.thrust_moment[2], 1e-8, 1e-6);
   CHECK(fabs(r->u[ir]) > 1 * DEG);
   CHECK(r->u[ir] * -0.09 > 0);   /* Cndr = -0.09: the rudder's yawing moment is positive (nose right) */
   CHECK(fabs(r->u[ia]) > 0.01 * DEG);

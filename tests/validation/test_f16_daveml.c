@@ -38,12 +38,12 @@ int main(void)
     hq_air air;
     CHECK(hq_air_data(m, vt, alpha, beta, 0.0, p, q, r, &air, &d) == HQ_OK);
     hq_outputs y;
-    CHECK(hq_aero_eval(&ac, &air, defl, &y) == HQ_OK);
+    CHECK(hq_aircraft_aero_eval(&ac, &air, defl, &y.aero) == HQ_OK);
     for (int k = 0; k < 6; k++) {
       double want = hq_csv_at(c, row, col_cx + k);
-      if (fabs(y.coeff[k] - want) > 1e-6)
-        fprintf(stderr, "case %d coefficient %s: %.12g vs %.12g\n", row + 1, c->names[col_cx + k], y.coeff[k], want);
-      CHECK_ABS(y.coeff[k], want, 1e-6);
+      if (fabs(y.aero.coeff[k] - want) > 1e-6)
+        fprintf(stderr, "case %d coefficient %s: %.12g vs %.12g\n", row + 1, c->names[col_cx + k], y.aero.coeff[k], want);
+      CHECK_ABS(y.aero.coeff[k], want, 1e-6);
     }
   }
   hq_csv_free(c);

@@ -65,7 +65,7 @@ static void set_point(const hq_aircraft *ac, double alpha, double thtl, double d
   for (int i = 0; i < ac->nu; i++) u[i] = 0;
   x[HQ_X_VT] = 502 * FT;
   x[HQ_X_ALPHA] = x[HQ_X_THETA] = alpha;
-  x[ac->engine_state[0]] = hq_engine_steady_state(ac, 0, thtl);
+  x[ac->engine_state[0]] = hq_engine_steady_state(ac->model, 0, thtl);
   x[ac->effector_state[hq_model_effector(m, "elevator")]] = de;
   u[hq_model_input(m, "throttle")] = thtl;
   u[hq_model_input(m, "elevator")] = de;

@@ -74,7 +74,7 @@ static void turn_state(const hq_aircraft *ac, const double *z, double *x, double
   x[HQ_X_Q] = PSI_DOT * sin(phi) * cos(th);
   x[HQ_X_R] = PSI_DOT * cos(phi) * cos(th);
   for (int k = 0; k < 4; k++) u[iu[k]] = z[2 + k];
-  hq_sim_settle(ac, u, x);
+  hq_control_settle(ac, u, x);
 }
 
 /* the six rigid-body accelerations VT' alpha' beta' p' q' r' */
@@ -181,7 +181,7 @@ int main(void)
   u0[hq_model_input(m, "elevator")] = v[14];
   u0[hq_model_input(m, "aileron")] = v[15];
   u0[hq_model_input(m, "rudder")] = v[16];
-  hq_sim_settle(&ac, u0, x0);
+  hq_control_settle(&ac, u0, x0);
   int ipow = hq_aircraft_state_index(&ac, "power_F100");
   /* the published power is the steady value of the published throttle */
   CHECK_ABS(x0[ipow], v[12], 1e-4);

@@ -1,10 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Configuring a model for evaluation, and the state/input vector layout. */
+/* Configuring a model for evaluation, the state/input vector layout, and the model's
+ * evaluation functions applied to the configured aircraft. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "hqkit/aircraft.h"
+#include "hqkit/dynamics.h"
 
 static int invert3(const double a[3][3], double inv[3][3])
 {
@@ -161,4 +162,14 @@ int hq_aircraft_state_index(const hq_aircraft *ac, const char *name)
     if (strcmp(buf, name) == 0) return i;
   }
   return -1;
+}
+
+hq_status hq_aircraft_aero_eval(const hq_aircraft *ac, const hq_air *air, const double *deflection, hq_aero_result *out)
+{
+  return hq_aero_eval(ac->model, ac->dataset, ac->mass.cg, ac->config, air, deflection, out);
+}
+
+double hq_aircraft_engine_thrust(const hq_aircraft *ac, int e, double state, const hq_air *air, unsigned *range)
+{
+  return ac->engine_failed & (1u << e) ? 0.0 : hq_engine_thrust(ac->model, e, state, air, range);
 }
