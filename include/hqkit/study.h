@@ -93,12 +93,12 @@ hq_status hq_point_evaluate(const hq_aircraft *ac, const hq_trim_target *target,
  * hq_point_evaluate; exposed for tests and for modes given from elsewhere. */
 void hq_point_grade(hq_point_result *r, hq_aircraft_class cls, hq_category cat);
 
-/* A trim target from an analysis condition (speed converted with the model's atmosphere
- * for Mach, ISA for CAS and EAS). */
-hq_status hq_condition_target(const hq_model *m, const hq_analysis_condition *c, hq_trim_target *t, hq_diag *d);
-
-/* The aircraft of an analysis point. */
-hq_status hq_point_aircraft(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_diag *d);
+/* The flight condition of an analysis condition (speed, altitude, manoeuvre, engine out,
+ * configuration; the model's first dataset and mass case), for hq_condition_target. */
+void hq_analysis_condition_flight(const hq_model *m, const hq_analysis_condition *cd, hq_condition *c);
+/* The whole condition of an analysis point (with its dataset, mass case and CG), for
+ * hq_condition_apply. */
+void hq_point_condition(const hq_analysis *a, const hq_analysis_point *p, hq_condition *c);
 
 /* The lowest trimmable speed of one configuration the study flies (analysis key stall_speed):
  * level flight at the key's altitude, all engines, the study's trim inputs. */

@@ -23,6 +23,7 @@
 #ifndef HQKIT_TRIM_H
 #define HQKIT_TRIM_H
 
+#include "hqkit/atmos.h"
 #include "hqkit/dynamics.h"
 
 #ifdef __cplusplus
@@ -143,6 +144,46 @@ hq_status hq_trim_stall_speed(hq_trim_problem *p, double v_start, double tol, hq
 const char *hq_trim_verdict_name(hq_trim_verdict v);   /* "trimmed", "trimmed, on a limit", "not trimmable" */
 const char *hq_trim_kind_name(hq_trim_kind k);         /* "straight", "turn", "pull-up", "sideslip" */
 const char *hq_trim_axis_name(int axis);               /* "thrust", "pitch", "roll", "yaw" */
+
+/* ---- a flight condition: what a person names, mapped to an aircraft and a trim target ---- */
+
+/* One condition as the CLI and analysis files give it: the aircraft (dataset, mass case, CG,
+ * configuration, failed engines) and the steady flight (speed of a kind, altitude, path or
+ * pitch attitude, turn / pull-up / sideslip and its target, trim inputs). Plain data: the CLI
+ * and studies fill it; hq_condition_apply is the one mapping to an aircraft and a trim target.
+ * (It lives with trim, not dynamics, because its product is a trim target.) */
+typedef struct {
+  char dataset[HQ_NAME_MAX];              /* "" = the model's first */
+  char mass_case[HQ_NAME_MAX];            /* "" = the model's first */
+  double cg_mac;                          /* CG as a fraction of the MAC; NAN = the mass case's own */
+  unsigned engines_failed;                /* bit i: engine i (0-based) inoperative */
+  int nconfig;
+  char config_name[HQ_AC_MAX_CONFIG][HQ_NAME_MAX];
+  double config_value[HQ_AC_MAX_CONFIG];  /* SI */
+  hq_atmos_speed_kind speed_kind;         /* TAS, EAS or CAS (converted with ISA, as an airspeed
+                                             indicator is calibrated) or Mach (the model's speed of sound) */
+  double speed;                           /* m/s, or Mach */
+  double altitude;                        /* m */
+  double gamma;                           /* flight-path angle, rad */
+  double theta;                           /* pitch attitude of straight flight instead of gamma, rad; NAN = not given */
+  hq_trim_kind kind;
+  double bank, turn_rate, load_factor, beta;  /* NAN when not given (see hq_trim_target) */
+  char trim_inputs[256];                  /* "pitch=elevator,roll=...", "" = the defaults */
+} hq_condition;
+
+/* Straight level flight at 0 m, TAS 0 (to be set), the model's defaults for the aircraft. */
+void hq_condition_init(hq_condition *c);
+/* Add a configuration setting; HQ_EUSAGE when there are too many or the name is too long. */
+hq_status hq_condition_set_config(hq_condition *c, const char *name, double value, hq_diag *d);
+/* The aircraft of the condition (unknown names, a CG or engine out of range: HQ_EUSAGE). */
+hq_status hq_condition_aircraft(const hq_model *m, const hq_condition *c, hq_aircraft *ac, hq_diag *d);
+/* The true airspeed of the condition's speed at its altitude. */
+hq_status hq_condition_tas(const hq_model *m, const hq_condition *c, double *vt, hq_diag *d);
+/* The trim target of the condition (its checks are hq_trim_alloc's). */
+hq_status hq_condition_target(const hq_model *m, const hq_condition *c, hq_trim_target *t, hq_diag *d);
+/* Both. */
+hq_status hq_condition_apply(const hq_model *m, const hq_condition *c, hq_aircraft *ac, hq_trim_target *t,
+                             hq_diag *d);
 
 #ifdef __cplusplus
 }

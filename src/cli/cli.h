@@ -26,7 +26,7 @@ int hq_cli_is_help(const char *arg);
  * --dataset NAME, --mass-case NAME, --cg FRACTION (of the MAC), --engine-out N (1-based),
  * --config NAME=VALUE (for example flap=20deg). */
 #include <math.h>
-#include "hqkit/dynamics.h"
+#include "hqkit/trim.h"
 
 typedef struct {
   const char *dataset, *mass_case;
@@ -49,6 +49,10 @@ void hq_cli_aircraft_opts_init(hq_cli_aircraft_opts *o);
 /* If argv[*i] is one of the options above, consume it (and its value) and return 1;
  * 0 if it is not; -1 after printing a usage error. */
 int hq_cli_aircraft_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_aircraft_opts *o);
+/* The aircraft part of a condition from the options (an exit code after a usage error, or 0). */
+int hq_cli_aircraft_condition(const char *cmd, const hq_cli_aircraft_opts *o, hq_condition *c);
+/* Print why a condition's aircraft or target cannot be made; its exit code. */
+int hq_cli_condition_fail(const char *cmd, hq_diag *d);
 /* Configure ac on m from the options; prints and returns an exit code on failure, 0 on success. */
 int hq_cli_aircraft_setup(const char *cmd, const hq_cli_aircraft_opts *o, const hq_model *m, hq_aircraft *ac);
 
@@ -85,8 +89,6 @@ typedef struct {
 void hq_cli_condition_init(hq_cli_condition_opts *c);
 /* Like hq_cli_aircraft_opt: 1 consumed, 0 not a condition option, -1 usage error printed. */
 int hq_cli_condition_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_condition_opts *c);
-/* The trim target for model m (speed converted to TAS); 0 or an exit code after a message. */
-int hq_cli_condition_target(const char *cmd, const hq_cli_condition_opts *c, const hq_model *m, hq_trim_target *t);
 
 /* Both groups together, for the subcommands that trim an aircraft at a condition. */
 typedef struct {

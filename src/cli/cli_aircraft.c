@@ -53,17 +53,37 @@ int hq_cli_aircraft_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_a
   return 1;
 }
 
+/* The aircraft part of a condition from the options. */
+int hq_cli_aircraft_condition(const char *cmd, const hq_cli_aircraft_opts *o, hq_condition *c)
+{
+  if (o->dataset && strlen(o->dataset) >= sizeof c->dataset) return hq_cli_usage_error(cmd, "--dataset: name too long");
+  if (o->mass_case && strlen(o->mass_case) >= sizeof c->mass_case)
+    return hq_cli_usage_error(cmd, "--mass-case: name too long");
+  snprintf(c->dataset, sizeof c->dataset, "%s", o->dataset ? o->dataset : "");
+  snprintf(c->mass_case, sizeof c->mass_case, "%s", o->mass_case ? o->mass_case : "");
+  c->cg_mac = o->cg_mac;
+  if (o->engine_out > 32) return hq_cli_usage_error(cmd, "--engine-out %d: no such engine", o->engine_out);
+  c->engines_failed = o->engine_out ? 1u << (o->engine_out - 1) : 0;
+  hq_diag d;
+  for (int k = 0; k < o->nconfig; k++)
+    if (hq_condition_set_config(c, o->config_name[k], o->config_value[k], &d)) return hq_cli_usage_error(cmd, "%s", d.message);
+  return 0;
+}
+
+/* An aircraft or target that cannot be made: a usage error for what the options named, the
+ * status's own exit code otherwise (a singular inertia in the model file, say). */
+int hq_cli_condition_fail(const char *cmd, hq_diag *d)
+{
+  return d->status == HQ_EUSAGE ? hq_cli_usage_error(cmd, "%s", d->message) : hq_cli_fail(d);
+}
+
 int hq_cli_aircraft_setup(const char *cmd, const hq_cli_aircraft_opts *o, const hq_model *m, hq_aircraft *ac)
 {
+  hq_condition c;
+  hq_condition_init(&c);
+  int rc = hq_cli_aircraft_condition(cmd, o, &c);
+  if (rc) return rc;
   hq_diag d;
   hq_diag_clear(&d);
-  if (hq_aircraft_init(ac, m, &d)) return hq_cli_fail(&d);
-  if (o->dataset && hq_aircraft_set_dataset(ac, o->dataset, &d)) return hq_cli_usage_error(cmd, "%s", d.message);
-  if (o->mass_case && hq_aircraft_set_mass_case(ac, o->mass_case, &d)) return hq_cli_usage_error(cmd, "%s", d.message);
-  if (!isnan(o->cg_mac) && hq_aircraft_set_cg_mac(ac, o->cg_mac, &d)) return hq_cli_usage_error(cmd, "%s", d.message);
-  if (o->engine_out && hq_aircraft_set_engine_failed(ac, o->engine_out - 1, 1, &d))
-    return hq_cli_usage_error(cmd, "%s", d.message);
-  for (int k = 0; k < o->nconfig; k++)
-    if (hq_aircraft_set_config(ac, o->config_name[k], o->config_value[k], &d)) return hq_cli_usage_error(cmd, "%s", d.message);
-  return 0;
+  return hq_condition_aircraft(m, &c, ac, &d) ? hq_cli_condition_fail(cmd, &d) : 0;
 }

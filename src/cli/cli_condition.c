@@ -6,7 +6,6 @@
 
 #include "cli.h"
 #include "hqkit/atmos.h"
-#include "hqkit/dynamics.h"
 
 void hq_cli_condition_init(hq_cli_condition_opts *c)
 {
@@ -48,52 +47,46 @@ int hq_cli_condition_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_
   return 0;
 }
 
-int hq_cli_condition_target(const char *cmd, const hq_cli_condition_opts *c, const hq_model *m, hq_trim_target *t)
+/* The flight part of a condition from the options: which trim kind the options name, and
+ * the combinations that make no sense. */
+static int condition_flight(const char *cmd, const hq_cli_condition_opts *c, hq_condition *fc)
 {
   if (c->nspeed != 1) return hq_cli_usage_error(cmd, "give the speed once: --tas, --cas or --mach");
   if (!(c->speed > 0)) return hq_cli_usage_error(cmd, "the speed must be positive");
-  hq_trim_target_init(t);
   int nturn = !isnan(c->bank) + !isnan(c->turn_rate) + !isnan(c->load_factor);
   if (!isnan(c->pull_up)) {
     if (nturn || !isnan(c->beta)) return hq_cli_usage_error(cmd, "--pull-up goes with neither a turn nor --beta");
-    t->kind = HQ_TRIM_PULLUP;
-    t->load_factor = c->pull_up;
+    fc->kind = HQ_TRIM_PULLUP;
+    fc->load_factor = c->pull_up;
   } else if (!isnan(c->beta)) {
     if (nturn) return hq_cli_usage_error(cmd, "--beta (steady-heading sideslip) goes with no turn option");
-    t->kind = HQ_TRIM_SIDESLIP;
-    t->beta = c->beta;
+    fc->kind = HQ_TRIM_SIDESLIP;
+    fc->beta = c->beta;
   } else if (nturn > 1) {
     return hq_cli_usage_error(cmd, "give one of --bank, --turn-rate, --load-factor");
   } else if (nturn == 1 && !(c->straight && !isnan(c->bank))) {
-    t->kind = HQ_TRIM_TURN;
-    t->bank = c->bank;
-    t->turn_rate = c->turn_rate;
-    t->load_factor = c->load_factor;
+    fc->kind = HQ_TRIM_TURN;
+    fc->bank = c->bank;
+    fc->turn_rate = c->turn_rate;
+    fc->load_factor = c->load_factor;
   } else {
-    t->kind = HQ_TRIM_STRAIGHT;
-    t->bank = c->bank;
+    fc->kind = HQ_TRIM_STRAIGHT;
+    fc->bank = c->bank;
   }
-  if (c->straight && t->kind != HQ_TRIM_STRAIGHT) return hq_cli_usage_error(cmd, "--straight goes with --bank only");
-  t->altitude = c->altitude;
-  t->gamma = c->gamma;
+  if (c->straight && fc->kind != HQ_TRIM_STRAIGHT) return hq_cli_usage_error(cmd, "--straight goes with --bank only");
+  fc->speed_kind = c->speed_kind;
+  fc->speed = c->speed;
+  fc->altitude = c->altitude;
+  fc->gamma = c->gamma;
   if (!isnan(c->theta)) {
-    if (t->kind != HQ_TRIM_STRAIGHT) return hq_cli_usage_error(cmd, "--theta (pitch attitude) goes with straight flight only");
+    if (fc->kind != HQ_TRIM_STRAIGHT) return hq_cli_usage_error(cmd, "--theta (pitch attitude) goes with straight flight only");
     if (c->gamma != 0) return hq_cli_usage_error(cmd, "give --gamma or --theta, not both");
-    t->theta_given = 1;
-    t->theta = c->theta;
+    fc->theta = c->theta;
   }
-  hq_diag d;
-  hq_diag_clear(&d);
-  if (c->trim_inputs && hq_trim_target_set_inputs(t, c->trim_inputs, &d)) return hq_cli_usage_error(cmd, "%s", d.message);
-  if (c->speed_kind == HQ_AIRSPEED_TAS) t->vt = c->speed;
-  else if (c->speed_kind == HQ_AIRSPEED_MACH) {
-    hq_air air;
-    if (hq_air_data(m, 1.0, 0, 0, c->altitude, 0, 0, 0, &air, &d)) return hq_cli_fail(&d);
-    t->vt = c->speed * air.a;
-  } else {
-    hq_atmos_state isa;
-    if (hq_atmos_isa(c->altitude, 0.0, &isa, &d) || hq_atmos_convert(&isa, c->speed_kind, c->speed, HQ_AIRSPEED_TAS, &t->vt, &d))
-      return hq_cli_usage_error(cmd, "--cas: cannot convert at altitude %g m (%s)", c->altitude, d.message);
+  if (c->trim_inputs) {
+    if (strlen(c->trim_inputs) >= sizeof fc->trim_inputs) return hq_cli_usage_error(cmd, "--trim-inputs: too long");
+    if (!c->trim_inputs[0]) return hq_cli_usage_error(cmd, "trim inputs: empty list (expected pitch=NAME,roll=NAME,...)");
+    snprintf(fc->trim_inputs, sizeof fc->trim_inputs, "%s", c->trim_inputs);
   }
   return 0;
 }
@@ -112,6 +105,11 @@ int hq_cli_point_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_poin
 
 int hq_cli_point_setup(const char *cmd, const hq_cli_point_opts *o, const hq_model *m, hq_aircraft *ac, hq_trim_target *t)
 {
-  int rc = hq_cli_aircraft_setup(cmd, &o->aircraft, m, ac);
-  return rc ? rc : hq_cli_condition_target(cmd, &o->condition, m, t);
+  hq_condition c;
+  hq_condition_init(&c);
+  int rc = hq_cli_aircraft_condition(cmd, &o->aircraft, &c);
+  if (rc || (rc = condition_flight(cmd, &o->condition, &c))) return rc;
+  hq_diag d;
+  hq_diag_clear(&d);
+  return hq_condition_apply(m, &c, ac, t, &d) ? hq_cli_condition_fail(cmd, &d) : 0;
 }

@@ -1,52 +1,42 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* From an analysis condition and point to a configured aircraft and a trim target. */
+/* An analysis condition and point as a flight condition (hq_condition); trim maps that to the
+ * aircraft and the trim target. */
 #include <math.h>
 #include <stdio.h>
 
 #include "hqkit/study.h"
 
-hq_status hq_condition_target(const hq_model *m, const hq_analysis_condition *c, hq_trim_target *t, hq_diag *d)
+void hq_analysis_condition_flight(const hq_model *m, const hq_analysis_condition *cd, hq_condition *c)
 {
-  hq_trim_target_init(t);
-  t->altitude = c->altitude;
-  t->gamma = c->gamma;
-  if (!isnan(c->theta)) t->theta_given = 1, t->theta = c->theta;
-  hq_status s;
-  if (c->speed_kind == HQ_AIRSPEED_TAS) t->vt = c->speed;
-  else if (c->speed_kind == HQ_AIRSPEED_MACH) { /* with the model's own speed of sound */
-    hq_air air;
-    if ((s = hq_air_data(m, 1.0, 0, 0, c->altitude, 0, 0, 0, &air, d))) return s;
-    t->vt = c->speed * air.a;
-  } else { /* CAS and EAS as an airspeed indicator gives them: ISA */
-    hq_atmos_state isa;
-    if ((s = hq_atmos_isa(c->altitude, 0, &isa, d))) return s;
-    if ((s = hq_atmos_convert(&isa, c->speed_kind, c->speed, HQ_AIRSPEED_TAS, &t->vt, d))) return s;
-  }
-  switch (c->manoeuvre) {
-  case HQ_MANOEUVRE_LEVEL: t->kind = HQ_TRIM_STRAIGHT; break;
+  hq_condition_init(c);
+  c->speed_kind = cd->speed_kind;
+  c->speed = cd->speed;
+  c->altitude = cd->altitude;
+  c->gamma = cd->gamma;
+  c->theta = cd->theta;
+  switch (cd->manoeuvre) {
+  case HQ_MANOEUVRE_LEVEL: c->kind = HQ_TRIM_STRAIGHT; break;
   case HQ_MANOEUVRE_TURN:
-    t->kind = HQ_TRIM_TURN;
-    t->bank = c->bank;
-    t->turn_rate = c->turn_rate;
-    t->load_factor = c->load_factor;
+    c->kind = HQ_TRIM_TURN;
+    c->bank = cd->bank;
+    c->turn_rate = cd->turn_rate;
+    c->load_factor = cd->load_factor;
     break;
-  case HQ_MANOEUVRE_PULLUP: t->kind = HQ_TRIM_PULLUP; t->load_factor = c->load_factor; break;
-  case HQ_MANOEUVRE_SIDESLIP: t->kind = HQ_TRIM_SIDESLIP; t->beta = c->beta; break;
+  case HQ_MANOEUVRE_PULLUP: c->kind = HQ_TRIM_PULLUP; c->load_factor = cd->load_factor; break;
+  case HQ_MANOEUVRE_SIDESLIP: c->kind = HQ_TRIM_SIDESLIP; c->beta = cd->beta; break;
   }
-  return HQ_OK;
+  if (cd->engine_out) c->engines_failed = 1u << (cd->engine_out - 1);
+  for (int i = 0; i < cd->nconfig && c->nconfig < HQ_AC_MAX_CONFIG; i++) {
+    snprintf(c->config_name[c->nconfig], sizeof c->config_name[0], "%s", m->config[cd->config_index[i]].name);
+    c->config_value[c->nconfig++] = cd->config_value[i];
+  }
 }
 
-hq_status hq_point_aircraft(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_diag *d)
+void hq_point_condition(const hq_analysis *a, const hq_analysis_point *p, hq_condition *c)
 {
   const hq_model *m = a->model;
-  const hq_analysis_condition *c = &a->conditions[p->condition];
-  hq_status s;
-  if ((s = hq_aircraft_init(ac, m, d))) return s;
-  if ((s = hq_aircraft_set_dataset(ac, m->datasets[p->dataset].name, d))) return s;
-  if ((s = hq_aircraft_set_mass_case(ac, m->mass_cases[p->mass_case].name, d))) return s;
-  if (!isnan(p->cg_mac) && (s = hq_aircraft_set_cg_mac(ac, p->cg_mac, d))) return s;
-  if (c->engine_out && (s = hq_aircraft_set_engine_failed(ac, c->engine_out - 1, 1, d))) return s;
-  for (int i = 0; i < c->nconfig; i++)
-    if ((s = hq_aircraft_set_config(ac, m->config[c->config_index[i]].name, c->config_value[i], d))) return s;
-  return HQ_OK;
+  hq_analysis_condition_flight(m, &a->conditions[p->condition], c);
+  snprintf(c->dataset, sizeof c->dataset, "%s", m->datasets[p->dataset].name);
+  snprintf(c->mass_case, sizeof c->mass_case, "%s", m->mass_cases[p->mass_case].name);
+  c->cg_mac = p->cg_mac;
 }

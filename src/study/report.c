@@ -231,10 +231,12 @@ static void write_conditions(FILE *f, const hq_analysis *a, int html)
   int flagged = 0;
   for (int c = 0; c < a->nconditions; c++) {
     const hq_analysis_condition *cd = &a->conditions[c];
+    hq_condition fc;
     hq_trim_target t;
     hq_atmos_state isa;
     hq_air air;
-    if (hq_condition_target(m, cd, &t, NULL) || hq_atmos_isa(cd->altitude, 0, &isa, NULL) ||
+    hq_analysis_condition_flight(m, cd, &fc);
+    if (hq_condition_target(m, &fc, &t, NULL) || hq_atmos_isa(cd->altitude, 0, &isa, NULL) ||
         hq_air_data(m, t.vt, 0, 0, cd->altitude, 0, 0, 0, &air, NULL))
       continue;
     const hq_analysis_published *pb = &cd->published;

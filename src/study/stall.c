@@ -47,8 +47,9 @@ hq_status hq_study_stall_cases(const hq_analysis *a, hq_study *s, hq_diag *d)
     hq_aircraft ac;
     hq_trim_target t;
     hq_status st;
-    if ((st = hq_point_aircraft(a, p, &ac, d))) return st;
-    if ((st = hq_condition_target(m, &a->conditions[p->condition], &t, d))) return st;
+    hq_condition c0;
+    hq_point_condition(a, p, &c0);
+    if ((st = hq_condition_apply(m, &c0, &ac, &t, d))) return st;
     int k = 0;
     while (k < s->nstall && !same_case(&s->stall[k], &ac, p, m->nconfig)) k++;
     hq_study_stall *c = &s->stall[k];

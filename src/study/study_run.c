@@ -32,8 +32,9 @@ static void *run_worker(void *arg)
     hq_trim_target t;
     hq_point_options opt = w->opt;
     opt.category = p->category;
-    if ((w->status = hq_point_aircraft(w->a, p, &ac, &w->d))) break;
-    if ((w->status = hq_condition_target(w->a->model, &w->a->conditions[p->condition], &t, &w->d))) break;
+    hq_condition c;
+    hq_point_condition(w->a, p, &c);
+    if ((w->status = hq_condition_apply(w->a->model, &c, &ac, &t, &w->d))) break;
     w->status = hq_point_evaluate(&ac, &t, &opt, &w->s->results[i], &w->d);
   }
   return NULL;

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-hq_module(trim SOURCES kinematics.c problem.c guess.c solve.c stall.c DEPENDS dynamics LIBS GSL::gsl)
+hq_module(trim SOURCES kinematics.c problem.c guess.c solve.c stall.c condition.c DEPENDS dynamics atmos LIBS GSL::gsl)

@@ -1,0 +1,83 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The one mapping from a flight condition to a configured aircraft and a trim target. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hqkit/trim.h"
+
+void hq_condition_init(hq_condition *c)
+{
+  memset(c, 0, sizeof *c);
+  c->cg_mac = c->theta = NAN;
+  c->speed_kind = HQ_AIRSPEED_TAS;
+  c->kind = HQ_TRIM_STRAIGHT;
+  c->bank = c->turn_rate = c->load_factor = c->beta = NAN;
+}
+
+hq_status hq_condition_set_config(hq_condition *c, const char *name, double value, hq_diag *d)
+{
+  if (c->nconfig >= HQ_AC_MAX_CONFIG)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "condition: at most %d configuration settings", HQ_AC_MAX_CONFIG);
+  if (strlen(name) >= sizeof c->config_name[0])
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "condition: configuration name '%s' is too long", name);
+  snprintf(c->config_name[c->nconfig], sizeof c->config_name[0], "%s", name);
+  c->config_value[c->nconfig++] = value;
+  return HQ_OK;
+}
+
+hq_status hq_condition_aircraft(const hq_model *m, const hq_condition *c, hq_aircraft *ac, hq_diag *d)
+{
+  hq_status s;
+  if ((s = hq_aircraft_init(ac, m, d))) return s;
+  if (c->dataset[0] && (s = hq_aircraft_set_dataset(ac, c->dataset, d))) return s;
+  if (c->mass_case[0] && (s = hq_aircraft_set_mass_case(ac, c->mass_case, d))) return s;
+  if (!isnan(c->cg_mac) && (s = hq_aircraft_set_cg_mac(ac, c->cg_mac, d))) return s;
+  for (int e = 0; e < 32; e++)
+    if ((c->engines_failed >> e & 1u) && (s = hq_aircraft_set_engine_failed(ac, e, 1, d))) return s;
+  for (int k = 0; k < c->nconfig; k++)
+    if ((s = hq_aircraft_set_config(ac, c->config_name[k], c->config_value[k], d))) return s;
+  return HQ_OK;
+}
+
+hq_status hq_condition_tas(const hq_model *m, const hq_condition *c, double *vt, hq_diag *d)
+{
+  hq_status s;
+  if (c->speed_kind == HQ_AIRSPEED_TAS) {
+    *vt = c->speed;
+  } else if (c->speed_kind == HQ_AIRSPEED_MACH) { /* with the model's own speed of sound */
+    hq_air air;
+    if ((s = hq_air_data(m, 1.0, 0, 0, c->altitude, 0, 0, 0, &air, d))) return s;
+    *vt = c->speed * air.a;
+  } else { /* CAS and EAS as an airspeed indicator gives them: ISA */
+    hq_atmos_state isa;
+    hq_diag e;
+    if (hq_atmos_isa(c->altitude, 0, &isa, &e) || hq_atmos_convert(&isa, c->speed_kind, c->speed, HQ_AIRSPEED_TAS, vt, &e))
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "%s: cannot convert at altitude %g m (%s)",
+                         c->speed_kind == HQ_AIRSPEED_CAS ? "CAS" : "EAS", c->altitude, e.message);
+  }
+  return HQ_OK;
+}
+
+hq_status hq_condition_target(const hq_model *m, const hq_condition *c, hq_trim_target *t, hq_diag *d)
+{
+  hq_trim_target_init(t);
+  t->kind = c->kind;
+  t->altitude = c->altitude;
+  t->gamma = c->gamma;
+  if (!isnan(c->theta)) t->theta_given = 1, t->theta = c->theta;
+  t->bank = c->bank;
+  t->turn_rate = c->turn_rate;
+  t->load_factor = c->load_factor;
+  t->beta = c->beta;
+  hq_status s;
+  if (c->trim_inputs[0] && (s = hq_trim_target_set_inputs(t, c->trim_inputs, d))) return s;
+  return hq_condition_tas(m, c, &t->vt, d);
+}
+
+hq_status hq_condition_apply(const hq_model *m, const hq_condition *c, hq_aircraft *ac, hq_trim_target *t,
+                             hq_diag *d)
+{
+  hq_status s = hq_condition_aircraft(m, c, ac, d);
+  return s ? s : hq_condition_target(m, c, t, d);
+}
