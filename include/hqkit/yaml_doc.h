@@ -5,6 +5,7 @@
 #define HQKIT_YAML_DOC_H
 
 #include "hqkit/diag.h"
+#include "hqkit/units.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -43,6 +44,30 @@ hq_status hq_ynode_error(const hq_ydoc *doc, const hq_ynode *node, hq_diag *d, c
 /* First mapping key of m not marked used -> HQ_EINPUT "unknown key 'x' in <what> (expected one of: a, b, c)". */
 hq_status hq_ynode_check_keys(const hq_ydoc *doc, hq_ynode *m, const char *what,
                               const char *const *allowed, hq_diag *d);
+
+
+/* ---- typed reading: each failure names file:line:column ------------------------------------ */
+
+typedef struct {
+  hq_ydoc *doc;
+  hq_diag *d;
+} hq_yread;
+
+/* Scalar node or error "expected a single value". */
+hq_status hq_yread_scalar(const hq_yread *L, hq_ynode *n, const char *what);
+/* Quantity with a unit of dimension dim (checked), at node n. */
+hq_status hq_yread_quantity(const hq_yread *L, hq_ynode *n, hq_dim dim, double *si);
+/* m[key] is required: error "missing key 'key' in what". */
+hq_status hq_yread_require(const hq_yread *L, hq_ynode *m, const char *key, const char *what, hq_ynode **out);
+/* m[key] as a quantity; required=0 leaves *si unchanged when absent. */
+hq_status hq_yread_key_quantity(const hq_yread *L, hq_ynode *m, const char *key, hq_dim dim, int required,
+                                double *si);
+/* m[key] as a name (identifier: letters, digits, '_', '-'); copied to out. */
+hq_status hq_yread_key_name(const hq_yread *L, hq_ynode *m, const char *key, int required, char *out, size_t n);
+/* m[key] as free text (longer than n - 1: an error, not a cut). */
+hq_status hq_yread_key_text(const hq_yread *L, hq_ynode *m, const char *key, char *out, size_t n);
+/* A node of the kind expected. */
+hq_status hq_yread_expect(const hq_yread *L, hq_ynode *n, hq_ynode_kind kind, const char *what);
 
 #ifdef __cplusplus
 }

@@ -15,28 +15,12 @@
 #define HQ_MAX_TERMS HQ_MODEL_MAX_TERMS
 
 typedef struct {
-  hq_ydoc *doc;
+  hq_yread r;             /* the document and the diagnostic */
   hq_model *m;
-  hq_diag *d;
   char dir[512];          /* folder of the model file, for CSV paths */
   int positions_structural; /* positions in this file: x aft, y right, z up */
 } hq_load;
 
-/* Scalar node or error "expected a single value". */
-hq_status hq_load_scalar(hq_load *L, hq_ynode *n, const char *what);
-/* Quantity with a unit of dimension dim (checked), at node n. */
-hq_status hq_load_quantity(hq_load *L, hq_ynode *n, hq_dim dim, double *si);
-/* m[key] as a quantity; required=0 leaves *si unchanged when absent. */
-hq_status hq_load_key_quantity(hq_load *L, hq_ynode *m, const char *key, hq_dim dim, int required,
-                               double *si);
-/* m[key] as a name (identifier: letters, digits, '_', '-'); copied to out. */
-hq_status hq_load_key_name(hq_load *L, hq_ynode *m, const char *key, int required, char *out, size_t n);
-/* m[key] as free text. */
-hq_status hq_load_key_text(hq_load *L, hq_ynode *m, const char *key, char *out, size_t n);
-/* Required mapping / sequence. */
-hq_status hq_load_expect(hq_load *L, hq_ynode *n, hq_ynode_kind kind, const char *what);
-/* m[key] is required: error "missing key 'key' in what". */
-hq_status hq_load_require(hq_load *L, hq_ynode *m, const char *key, const char *what, hq_ynode **out);
 /* [x, y, z] lengths, converted to body axes per the file's position convention. */
 hq_status hq_load_position(hq_load *L, hq_ynode *n, double pos[3]);
 /* Compile an expression of the model's variables at node n. */

@@ -14,19 +14,19 @@ static const char *const stab_names[HQ_NCOEFF] = {"CD", "CY", "CL", "Cl", "Cm", 
 static hq_status load_factor(hq_load *L, hq_ynode *n, hq_factor *f, const char *what)
 {
   hq_status s;
-  if ((s = hq_load_expect(L, n, HQ_YNODE_MAPPING, what))) return s;
+  if ((s = hq_yread_expect(&L->r, n, HQ_YNODE_MAPPING, what))) return s;
   hq_ynode *tn = hq_ynode_get(n, "table"), *vn = hq_ynode_get(n, "value"), *xn = hq_ynode_get(n, "times");
   f->table = -1;
   f->constant = 1;
-  if (!tn && !vn) return hq_ynode_error(L->doc, n, L->d, "%s: give 'table' or 'value' (or both: value scales the table)", what);
+  if (!tn && !vn) return hq_ynode_error(L->r.doc, n, L->r.d, "%s: give 'table' or 'value' (or both: value scales the table)", what);
   if (tn) {
-    if ((s = hq_load_scalar(L, tn, "table"))) return s;
+    if ((s = hq_yread_scalar(&L->r, tn, "table"))) return s;
     f->table = hq_model_table_index(L->m, tn->text);
-    if (f->table < 0) return hq_ynode_error(L->doc, tn, L->d, "no table named '%s'", tn->text);
+    if (f->table < 0) return hq_ynode_error(L->r.doc, tn, L->r.d, "no table named '%s'", tn->text);
   }
-  if (vn && (s = hq_load_quantity(L, vn, HQ_DIM_NONE, &f->constant))) return s;
+  if (vn && (s = hq_yread_quantity(&L->r, vn, HQ_DIM_NONE, &f->constant))) return s;
   if (xn) {
-    if ((s = hq_load_scalar(L, xn, "times"))) return s;
+    if ((s = hq_yread_scalar(&L->r, xn, "times"))) return s;
     if ((s = hq_load_expr(L, xn, xn->text, &f->times))) return s;
     f->has_times = 1;
   }
@@ -38,12 +38,12 @@ static hq_status load_term(hq_load *L, hq_ynode *n, int coeff, hq_aero_term *t)
   hq_status s;
   memset(t, 0, sizeof *t);
   t->coeff = coeff;
-  if ((s = hq_load_expect(L, n, HQ_YNODE_MAPPING, "aerodynamic term"))) return s;
-  if ((s = hq_load_key_name(L, n, "name", 1, t->name, sizeof t->name))) return s;
+  if ((s = hq_yread_expect(&L->r, n, HQ_YNODE_MAPPING, "aerodynamic term"))) return s;
+  if ((s = hq_yread_key_name(&L->r, n, "name", 1, t->name, sizeof t->name))) return s;
   if ((s = load_factor(L, n, &t->value, "aerodynamic term"))) return s;
   static const char *const keys[] = {"name", "table", "value", "times", "description", NULL};
   hq_ynode_get(n, "description");
-  return hq_ynode_check_keys(L->doc, n, "aerodynamic term", keys, L->d);
+  return hq_ynode_check_keys(L->r.doc, n, "aerodynamic term", keys, L->r.d);
 }
 
 static int find_term(const hq_dataset *ds, const char *name)
@@ -64,7 +64,7 @@ static int coeff_index(const hq_model *m, const char *name)
 static hq_status coeff_key_error(hq_load *L, hq_ynode *k)
 {
   const char *const *names = L->m->stability_axes ? stab_names : body_names;
-  return hq_ynode_error(L->doc, k, L->d, "unknown coefficient '%s' for %s axes (expected %s, %s, %s, %s, %s, %s)", k->text,
+  return hq_ynode_error(L->r.doc, k, L->r.d, "unknown coefficient '%s' for %s axes (expected %s, %s, %s, %s, %s, %s)", k->text,
                         L->m->stability_axes ? "stability" : "body", names[0], names[1], names[2], names[3], names[4],
                         names[5]);
 }
@@ -73,19 +73,19 @@ static hq_status coeff_key_error(hq_load *L, hq_ynode *k)
 static hq_status add_terms(hq_load *L, hq_ynode *map, hq_dataset *ds, const char *what)
 {
   hq_status s;
-  if ((s = hq_load_expect(L, map, HQ_YNODE_MAPPING, what))) return s;
+  if ((s = hq_yread_expect(&L->r, map, HQ_YNODE_MAPPING, what))) return s;
   for (int i = 0; i < map->n; i++) {
     map->keys[i]->used = 1;
     int c = coeff_index(L->m, map->keys[i]->text);
     if (c < 0) return coeff_key_error(L, map->keys[i]);
     hq_ynode *seq = map->items[i];
-    if ((s = hq_load_expect(L, seq, HQ_YNODE_SEQUENCE, "coefficient terms"))) return s;
+    if ((s = hq_yread_expect(&L->r, seq, HQ_YNODE_SEQUENCE, "coefficient terms"))) return s;
     for (int k = 0; k < seq->n; k++) {
-      if (ds->nterms >= HQ_MAX_TERMS) return hq_ynode_error(L->doc, seq->items[k], L->d, "at most %d terms", HQ_MAX_TERMS);
+      if (ds->nterms >= HQ_MAX_TERMS) return hq_ynode_error(L->r.doc, seq->items[k], L->r.d, "at most %d terms", HQ_MAX_TERMS);
       hq_aero_term *t = &ds->terms[ds->nterms];
       if ((s = load_term(L, seq->items[k], c, t))) return s;
       if (find_term(ds, t->name) >= 0)
-        return hq_ynode_error(L->doc, seq->items[k], L->d, "term '%s' is defined twice", t->name);
+        return hq_ynode_error(L->r.doc, seq->items[k], L->r.d, "term '%s' is defined twice", t->name);
       ds->nterms++;
     }
   }
@@ -96,38 +96,38 @@ static hq_status named_term(hq_load *L, hq_dataset *ds, hq_ynode *key, int *k)
 {
   *k = find_term(ds, key->text);
   key->used = 1;
-  if (*k < 0) return hq_ynode_error(L->doc, key, L->d, "dataset '%s': no term named '%s' in the base", ds->name, key->text);
+  if (*k < 0) return hq_ynode_error(L->r.doc, key, L->r.d, "dataset '%s': no term named '%s' in the base", ds->name, key->text);
   return HQ_OK;
 }
 
 static hq_status load_dataset(hq_load *L, hq_ynode *n, const hq_dataset *base, hq_dataset *ds)
 {
   hq_status s;
-  if ((s = hq_load_expect(L, n, HQ_YNODE_MAPPING, "dataset"))) return s;
-  if ((s = hq_load_key_name(L, n, "name", 1, ds->name, sizeof ds->name))) return s;
-  if ((s = hq_load_key_text(L, n, "description", ds->description, sizeof ds->description))) return s;
+  if ((s = hq_yread_expect(&L->r, n, HQ_YNODE_MAPPING, "dataset"))) return s;
+  if ((s = hq_yread_key_name(&L->r, n, "name", 1, ds->name, sizeof ds->name))) return s;
+  if ((s = hq_yread_key_text(&L->r, n, "description", ds->description, sizeof ds->description))) return s;
   ds->terms = calloc(HQ_MAX_TERMS, sizeof *ds->terms);
-  if (!ds->terms) return hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!ds->terms) return hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   memcpy(ds->terms, base->terms, (size_t)base->nterms * sizeof *ds->terms);
   ds->nterms = base->nterms;
   hq_ynode *x;
   if ((x = hq_ynode_get(n, "replace"))) {
-    if ((s = hq_load_expect(L, x, HQ_YNODE_MAPPING, "replace"))) return s;
+    if ((s = hq_yread_expect(&L->r, x, HQ_YNODE_MAPPING, "replace"))) return s;
     for (int i = 0; i < x->n; i++) {
       int k;
       if ((s = named_term(L, ds, x->keys[i], &k))) return s;
       hq_aero_term t;
       hq_ynode *item = x->items[i];
-      if ((s = hq_load_expect(L, item, HQ_YNODE_MAPPING, "replacement term"))) return s;
+      if ((s = hq_yread_expect(&L->r, item, HQ_YNODE_MAPPING, "replacement term"))) return s;
       if ((s = load_factor(L, item, &t.value, "replacement term"))) return s;
       static const char *const keys[] = {"table", "value", "times", "description", NULL};
       hq_ynode_get(item, "description");
-      if ((s = hq_ynode_check_keys(L->doc, item, "replacement term", keys, L->d))) return s;
+      if ((s = hq_ynode_check_keys(L->r.doc, item, "replacement term", keys, L->r.d))) return s;
       ds->terms[k].value = t.value;
     }
   }
   if ((x = hq_ynode_get(n, "scale"))) {
-    if ((s = hq_load_expect(L, x, HQ_YNODE_MAPPING, "scale"))) return s;
+    if ((s = hq_yread_expect(&L->r, x, HQ_YNODE_MAPPING, "scale"))) return s;
     for (int i = 0; i < x->n; i++) {
       int k;
       if ((s = named_term(L, ds, x->keys[i], &k))) return s;
@@ -135,15 +135,15 @@ static hq_status load_dataset(hq_load *L, hq_ynode *n, const hq_dataset *base, h
       if ((s = load_factor(L, item, &ds->terms[k].scale, "scale factor"))) return s;
       static const char *const keys[] = {"table", "value", "times", "description", NULL};
       hq_ynode_get(item, "description");
-      if ((s = hq_ynode_check_keys(L->doc, item, "scale factor", keys, L->d))) return s;
+      if ((s = hq_ynode_check_keys(L->r.doc, item, "scale factor", keys, L->r.d))) return s;
       ds->terms[k].has_scale = 1;
     }
   }
   if ((x = hq_ynode_get(n, "remove"))) {
-    if ((s = hq_load_expect(L, x, HQ_YNODE_SEQUENCE, "remove"))) return s;
+    if ((s = hq_yread_expect(&L->r, x, HQ_YNODE_SEQUENCE, "remove"))) return s;
     for (int i = 0; i < x->n; i++) {
       int k;
-      if ((s = hq_load_scalar(L, x->items[i], "remove"))) return s;
+      if ((s = hq_yread_scalar(&L->r, x->items[i], "remove"))) return s;
       if ((s = named_term(L, ds, x->items[i], &k))) return s;
       memmove(&ds->terms[k], &ds->terms[k + 1], (size_t)(ds->nterms - k - 1) * sizeof *ds->terms);
       ds->nterms--;
@@ -151,7 +151,7 @@ static hq_status load_dataset(hq_load *L, hq_ynode *n, const hq_dataset *base, h
   }
   if ((x = hq_ynode_get(n, "add")) && (s = add_terms(L, x, ds, "add"))) return s;
   static const char *const keys[] = {"name", "description", "replace", "scale", "remove", "add", NULL};
-  return hq_ynode_check_keys(L->doc, n, "dataset", keys, L->d);
+  return hq_ynode_check_keys(L->r.doc, n, "dataset", keys, L->r.d);
 }
 
 /* ---- load-time compiled form (hq_aero_program, model.h) ---- */
@@ -333,64 +333,64 @@ hq_status hq_load_aero(hq_load *L, hq_ynode *aero)
 {
   hq_model *m = L->m;
   hq_status s;
-  if ((s = hq_load_expect(L, aero, HQ_YNODE_MAPPING, "aerodynamics"))) return s;
+  if ((s = hq_yread_expect(&L->r, aero, HQ_YNODE_MAPPING, "aerodynamics"))) return s;
   hq_ynode *ax = hq_ynode_get(aero, "axes");
   if (ax) {
-    if ((s = hq_load_scalar(L, ax, "axes"))) return s;
+    if ((s = hq_yread_scalar(&L->r, ax, "axes"))) return s;
     if (strcmp(ax->text, "stability") == 0) m->stability_axes = 1;
-    else if (strcmp(ax->text, "body") != 0) return hq_ynode_error(L->doc, ax, L->d, "axes: expected 'body' or 'stability'");
+    else if (strcmp(ax->text, "body") != 0) return hq_ynode_error(L->r.doc, ax, L->r.d, "axes: expected 'body' or 'stability'");
   }
   hq_ynode *rc = hq_ynode_get(aero, "rotation_centre");
   if (rc) {
-    if ((s = hq_load_scalar(L, rc, "rotation_centre"))) return s;
+    if ((s = hq_yread_scalar(&L->r, rc, "rotation_centre"))) return s;
     if (strcmp(rc->text, "reference_point") == 0) m->rotation_about_ref = 1;
     else if (strcmp(rc->text, "cg") != 0)
-      return hq_ynode_error(L->doc, rc, L->d, "rotation_centre: expected 'cg' or 'reference_point'");
+      return hq_ynode_error(L->r.doc, rc, L->r.d, "rotation_centre: expected 'cg' or 'reference_point'");
   }
   hq_ynode *rp = hq_ynode_get(aero, "reference_point"), *rpm = hq_ynode_get(aero, "reference_point_mac");
-  if (rp && rpm) return hq_ynode_error(L->doc, rpm, L->d, "give either 'reference_point' or 'reference_point_mac'");
+  if (rp && rpm) return hq_ynode_error(L->r.doc, rpm, L->r.d, "give either 'reference_point' or 'reference_point_mac'");
   if (rp && (s = hq_load_position(L, rp, m->aero_ref))) return s;
   if (rpm) {
     double f;
-    if ((s = hq_load_quantity(L, rpm, HQ_DIM_NONE, &f))) return s;
+    if ((s = hq_yread_quantity(&L->r, rpm, HQ_DIM_NONE, &f))) return s;
     m->aero_ref[0] = hq_model_mac_x(m, f);
     m->aero_ref[2] = m->mac_le[2];
   }
-  if (!rp && !rpm) return hq_ynode_error(L->doc, aero, L->d, "missing key 'reference_point' (or 'reference_point_mac') in aerodynamics");
+  if (!rp && !rpm) return hq_ynode_error(L->r.doc, aero, L->r.d, "missing key 'reference_point' (or 'reference_point_mac') in aerodynamics");
 
   hq_dataset base = {.name = "base"};
   base.terms = calloc(HQ_MAX_TERMS, sizeof *base.terms);
-  if (!base.terms) return hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!base.terms) return hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   hq_ynode *co;
-  if ((s = hq_load_require(L, aero, "coefficients", "aerodynamics", &co)) || (s = add_terms(L, co, &base, "coefficients")))
+  if ((s = hq_yread_require(&L->r, aero, "coefficients", "aerodynamics", &co)) || (s = add_terms(L, co, &base, "coefficients")))
     goto done;
   hq_ynode *dsn = hq_ynode_get(aero, "datasets");
   int nds = dsn ? dsn->n : 0;
-  if (dsn && (s = hq_load_expect(L, dsn, HQ_YNODE_SEQUENCE, "datasets"))) goto done;
+  if (dsn && (s = hq_yread_expect(&L->r, dsn, HQ_YNODE_SEQUENCE, "datasets"))) goto done;
   if (nds == 0) { /* one dataset, the base itself */
     m->datasets = calloc(1, sizeof *m->datasets);
-    if (!m->datasets) { s = hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); goto done; }
+    if (!m->datasets) { s = hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); goto done; }
     m->datasets[0] = base;
     snprintf(m->datasets[0].name, sizeof m->datasets[0].name, "default");
     m->ndatasets = 1;
     base.terms = NULL;
   } else {
     m->datasets = calloc((size_t)nds, sizeof *m->datasets);
-    if (!m->datasets) { s = hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); goto done; }
+    if (!m->datasets) { s = hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); goto done; }
     for (int i = 0; i < nds; i++) {
       m->ndatasets = i + 1;
       if ((s = load_dataset(L, dsn->items[i], &base, &m->datasets[i]))) goto done;
       for (int k = 0; k < i; k++)
         if (strcmp(m->datasets[k].name, m->datasets[i].name) == 0) {
-          s = hq_ynode_error(L->doc, dsn->items[i], L->d, "dataset '%s' is defined twice", m->datasets[i].name);
+          s = hq_ynode_error(L->r.doc, dsn->items[i], L->r.d, "dataset '%s' is defined twice", m->datasets[i].name);
           goto done;
         }
     }
   }
   static const char *const keys[] = {"axes", "rotation_centre", "reference_point", "reference_point_mac", "coefficients",
                                      "datasets", NULL};
-  s = hq_ynode_check_keys(L->doc, aero, "aerodynamics", keys, L->d);
-  for (int i = 0; !s && i < m->ndatasets; i++) s = compile_dataset(m, &m->datasets[i], L->d);
+  s = hq_ynode_check_keys(L->r.doc, aero, "aerodynamics", keys, L->r.d);
+  for (int i = 0; !s && i < m->ndatasets; i++) s = compile_dataset(m, &m->datasets[i], L->r.d);
 done:
   free(base.terms);
   return s;

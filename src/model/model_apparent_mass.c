@@ -47,16 +47,16 @@ hq_status hq_load_apparent_mass(hq_load *L, hq_ynode *n)
 {
   hq_model *m = L->m;
   if (!n) return HQ_OK;
-  hq_status s = hq_load_expect(L, n, HQ_YNODE_MAPPING, "apparent_mass");
+  hq_status s = hq_yread_expect(&L->r, n, HQ_YNODE_MAPPING, "apparent_mass");
   if (s) return s;
   /* the block may name its own axes (hqkit vlm writes the .avl's: structural) */
   int file_structural = L->positions_structural, structural = file_structural;
   hq_ynode *ax = hq_ynode_get(n, "axes");
   if (ax) {
-    if ((s = hq_load_scalar(L, ax, "apparent_mass axes"))) return s;
+    if ((s = hq_yread_scalar(&L->r, ax, "apparent_mass axes"))) return s;
     if (strcmp(ax->text, "structural") == 0) structural = 1;
     else if (strcmp(ax->text, "body") == 0) structural = 0;
-    else return hq_ynode_error(L->doc, ax, L->d, "apparent_mass: axes: expected 'body' or 'structural'");
+    else return hq_ynode_error(L->r.doc, ax, L->r.d, "apparent_mass: axes: expected 'body' or 'structural'");
   }
   L->positions_structural = structural;
   hq_ynode *an = hq_ynode_get(n, "about");
@@ -79,15 +79,15 @@ hq_status hq_load_apparent_mass(hq_load *L, hq_ynode *n)
     hq_ynode *v = hq_ynode_get(n, key);
     if (!v) continue;
     double x;
-    if ((s = hq_load_quantity(L, v, (hq_dim){power, 0, 0, 0, 0}, &x))) return s;
+    if ((s = hq_yread_quantity(&L->r, v, (hq_dim){power, 0, 0, 0, 0}, &x))) return s;
     if (i == j && x < 0)
-      return hq_ynode_error(L->doc, v, L->d, "apparent_mass: %s must not be negative", key);
+      return hq_ynode_error(L->r.doc, v, L->r.d, "apparent_mass: %s must not be negative", key);
     if (structural) x *= flip[i] * flip[j];
     M[i][j] = M[j][i] = x;
     any |= x != 0;
   }
-  if ((s = hq_ynode_check_keys(L->doc, n, "apparent_mass", keys, L->d))) return s;
-  if (!any) return hq_ynode_error(L->doc, n, L->d, "apparent_mass: no non-zero entry (uu .. qr)");
+  if ((s = hq_ynode_check_keys(L->r.doc, n, "apparent_mass", keys, L->r.d))) return s;
+  if (!any) return hq_ynode_error(L->r.doc, n, L->r.d, "apparent_mass: no non-zero entry (uu .. qr)");
   /* positive semi-definite: checked on the matrix made dimensionless with the reference chord */
   double a[6][6], ev[6], c = m->c > 0 ? m->c : 1.0, big = 0;
   for (int i = 0; i < 6; i++)
@@ -100,7 +100,7 @@ hq_status hq_load_apparent_mass(hq_load *L, hq_ynode *n)
     if (fabs(ev[i]) > big) big = fabs(ev[i]);
   }
   if (lo < -1e-9 * big)
-    return hq_ynode_error(L->doc, n, L->d,
+    return hq_ynode_error(L->r.doc, n, L->r.d,
                           "apparent_mass: the matrix is not positive semi-definite (an eigenvalue of "
                           "the matrix divided by the reference chord's powers is %.3g): the kinetic "
                           "energy of the air cannot be negative", lo);

@@ -40,24 +40,24 @@ static int input_dimension(const hq_model *m, const char *text, hq_dim *dim)
 
 static hq_status parse_unit_node(hq_load *L, hq_ynode *un, hq_unit *u)
 {
-  hq_status s = hq_load_scalar(L, un, "unit");
+  hq_status s = hq_yread_scalar(&L->r, un, "unit");
   if (s) return s;
   char err[200];
   int off = 0;
   if (hq_unit_parse(un->text, u, &off, err, sizeof err))
-    return hq_diag_set(L->d, HQ_EINPUT, L->doc->path, un->line, un->column + off, "%s", err);
+    return hq_diag_set(L->r.d, HQ_EINPUT, L->r.doc->path, un->line, un->column + off, "%s", err);
   return HQ_OK;
 }
 
 /* A plain number (the unit is given once for the whole list). */
 static hq_status load_number(hq_load *L, hq_ynode *n, double scale, double offset, double *v)
 {
-  hq_status s = hq_load_scalar(L, n, "table entry");
+  hq_status s = hq_yread_scalar(&L->r, n, "table entry");
   if (s) return s;
   char err[200];
   int off = 0;
   if (hq_quantity_parse(n->text, HQ_DIM_NONE, 1, v, &off, err, sizeof err))
-    return hq_diag_set(L->d, HQ_EINPUT, L->doc->path, n->line, n->column + off, "%s", err);
+    return hq_diag_set(L->r.d, HQ_EINPUT, L->r.doc->path, n->line, n->column + off, "%s", err);
   *v = *v * scale + offset;
   return HQ_OK;
 }
@@ -65,10 +65,10 @@ static hq_status load_number(hq_load *L, hq_ynode *n, double scale, double offse
 /* Inline nested lists of depth ndim - dim. */
 static hq_status load_inline(hq_load *L, hq_ynode *n, hq_table *t, int dim, long base, double scale)
 {
-  hq_status s = hq_load_expect(L, n, HQ_YNODE_SEQUENCE, "values");
+  hq_status s = hq_yread_expect(&L->r, n, HQ_YNODE_SEQUENCE, "values");
   if (s) return s;
   if (n->n != t->n[dim])
-    return hq_ynode_error(L->doc, n, L->d, "values: dimension %d has %d entries, its breakpoints %d", dim + 1, n->n,
+    return hq_ynode_error(L->r.doc, n, L->r.d, "values: dimension %d has %d entries, its breakpoints %d", dim + 1, n->n,
                           t->n[dim]);
   long stride = 1;
   for (int k = dim + 1; k < t->ndim; k++) stride *= t->n[k];
@@ -86,14 +86,14 @@ static hq_status csv_error_at(hq_load *L, const hq_csv *c, const char *path, int
 {
   char msg[400];
   snprintf(msg, sizeof msg, fmt, a, x, y);
-  return hq_diag_set(L->d, HQ_EINPUT, path, row >= 0 ? c->line[row] : c->header_line, 1, "%s", msg);
+  return hq_diag_set(L->r.d, HQ_EINPUT, path, row >= 0 ? c->line[row] : c->header_line, 1, "%s", msg);
 }
 
 static hq_status load_from_csv(hq_load *L, hq_ynode *tn, hq_ynode *fn, hq_table *t, const double *bp_scale,
                                const double *bp_offset, double vscale)
 {
   char path[1100];
-  hq_status s = hq_load_scalar(L, fn, "file");
+  hq_status s = hq_yread_scalar(&L->r, fn, "file");
   if (s) return s;
   if (fn->text[0] == '/') snprintf(path, sizeof path, "%s", fn->text);
   else snprintf(path, sizeof path, "%s%s", L->dir, fn->text);
@@ -102,35 +102,35 @@ static hq_status load_from_csv(hq_load *L, hq_ynode *tn, hq_ynode *fn, hq_table 
   hq_csv *c = hq_csv_read(path, 0, &sub);
   if (!c) {
     if (sub.status == HQ_EIO) /* say where the file was referenced */
-      return hq_diag_set(L->d, HQ_EINPUT, L->doc->path, fn->line, fn->column, "table file '%s': %s", fn->text, sub.message);
-    *L->d = sub;
+      return hq_diag_set(L->r.d, HQ_EINPUT, L->r.doc->path, fn->line, fn->column, "table file '%s': %s", fn->text, sub.message);
+    *L->r.d = sub;
     return sub.status;
   }
   hq_ynode *coln = hq_ynode_get(tn, "column");
   int vcol0 = 1, nvcol;
   if (t->ndim == 1) {
     if (coln) {
-      if ((s = hq_load_scalar(L, coln, "column"))) goto done;
+      if ((s = hq_yread_scalar(&L->r, coln, "column"))) goto done;
       vcol0 = hq_csv_column(c, coln->text);
-      if (vcol0 < 1) { s = hq_ynode_error(L->doc, coln, L->d, "column '%s' is not in %s", coln->text, fn->text); goto done; }
+      if (vcol0 < 1) { s = hq_ynode_error(L->r.doc, coln, L->r.d, "column '%s' is not in %s", coln->text, fn->text); goto done; }
     } else if (c->ncol != 2) {
-      s = hq_ynode_error(L->doc, fn, L->d, "%s has %d columns: name the value column with 'column'", fn->text, c->ncol);
+      s = hq_ynode_error(L->r.doc, fn, L->r.d, "%s has %d columns: name the value column with 'column'", fn->text, c->ncol);
       goto done;
     }
     nvcol = 1;
   } else if (t->ndim == 2) {
-    if (coln) { s = hq_ynode_error(L->doc, coln, L->d, "'column' is for 1-D tables"); goto done; }
+    if (coln) { s = hq_ynode_error(L->r.doc, coln, L->r.d, "'column' is for 1-D tables"); goto done; }
     nvcol = c->ncol - 1;
     if (nvcol != t->n[1]) {
-      s = hq_ynode_error(L->doc, fn, L->d, "%s has %d value columns, the second input has %d breakpoints", fn->text, nvcol,
+      s = hq_ynode_error(L->r.doc, fn, L->r.d, "%s has %d value columns, the second input has %d breakpoints", fn->text, nvcol,
                          t->n[1]);
       goto done;
     }
   } else {
-    s = hq_ynode_error(L->doc, fn, L->d, "tables from CSV files have 1 or 2 inputs; give %d-D values inline", t->ndim);
+    s = hq_ynode_error(L->r.doc, fn, L->r.d, "tables from CSV files have 1 or 2 inputs; give %d-D values inline", t->ndim);
     goto done;
   }
-  if (c->nrow < 2) { s = hq_ynode_error(L->doc, fn, L->d, "%s: at least 2 rows are needed", fn->text); goto done; }
+  if (c->nrow < 2) { s = hq_ynode_error(L->r.doc, fn, L->r.d, "%s: at least 2 rows are needed", fn->text); goto done; }
   t->n[0] = c->nrow; /* already allocated for this count */
   for (int r = 0; r < c->nrow; r++) {
     t->bp[0][r] = hq_csv_at(c, r, 0) * bp_scale[0] + bp_offset[0];
@@ -164,41 +164,41 @@ static hq_status load_table(hq_load *L, const char *name, hq_ynode *keyn, hq_yno
 {
   hq_status s;
   hq_model *m = L->m;
-  if ((s = hq_load_expect(L, tn, HQ_YNODE_MAPPING, "table"))) return s;
-  if (strlen(name) >= sizeof mt->name) return hq_ynode_error(L->doc, keyn, L->d, "table name too long");
+  if ((s = hq_yread_expect(&L->r, tn, HQ_YNODE_MAPPING, "table"))) return s;
+  if (strlen(name) >= sizeof mt->name) return hq_ynode_error(L->r.doc, keyn, L->r.d, "table name too long");
   snprintf(mt->name, sizeof mt->name, "%s", name);
   mt->line = keyn->line;
   hq_ynode *in, *bpn;
-  if ((s = hq_load_require(L, tn, "inputs", "table", &in)) || (s = hq_load_expect(L, in, HQ_YNODE_SEQUENCE, "inputs")))
+  if ((s = hq_yread_require(&L->r, tn, "inputs", "table", &in)) || (s = hq_yread_expect(&L->r, in, HQ_YNODE_SEQUENCE, "inputs")))
     return s;
   if (in->n < 1 || in->n > HQ_TABLE_MAXDIM)
-    return hq_ynode_error(L->doc, in, L->d, "a table has 1 to %d inputs, not %d", HQ_TABLE_MAXDIM, in->n);
+    return hq_ynode_error(L->r.doc, in, L->r.d, "a table has 1 to %d inputs, not %d", HQ_TABLE_MAXDIM, in->n);
   mt->ninputs = in->n;
   for (int i = 0; i < in->n; i++) {
-    if ((s = hq_load_scalar(L, in->items[i], "input"))) return s;
-    if (strlen(in->items[i]->text) >= sizeof mt->input_text[i]) return hq_ynode_error(L->doc, in->items[i], L->d, "input expression too long");
+    if ((s = hq_yread_scalar(&L->r, in->items[i], "input"))) return s;
+    if (strlen(in->items[i]->text) >= sizeof mt->input_text[i]) return hq_ynode_error(L->r.doc, in->items[i], L->r.d, "input expression too long");
     snprintf(mt->input_text[i], sizeof mt->input_text[i], "%s", in->items[i]->text);
     if ((s = hq_load_expr(L, in->items[i], in->items[i]->text, &mt->input[i]))) return s;
   }
-  if ((s = hq_load_require(L, tn, "breakpoints", "table", &bpn)) ||
-      (s = hq_load_expect(L, bpn, HQ_YNODE_SEQUENCE, "breakpoints")))
+  if ((s = hq_yread_require(&L->r, tn, "breakpoints", "table", &bpn)) ||
+      (s = hq_yread_expect(&L->r, bpn, HQ_YNODE_SEQUENCE, "breakpoints")))
     return s;
   if (bpn->n != in->n)
-    return hq_ynode_error(L->doc, bpn, L->d, "breakpoints: %d lists for %d inputs", bpn->n, in->n);
+    return hq_ynode_error(L->r.doc, bpn, L->r.d, "breakpoints: %d lists for %d inputs", bpn->n, in->n);
   hq_ynode *fn = hq_ynode_get(tn, "file"), *vn = hq_ynode_get(tn, "values");
-  if (!!fn == !!vn) return hq_ynode_error(L->doc, tn, L->d, "table '%s': give either 'file' or 'values'", name);
+  if (!!fn == !!vn) return hq_ynode_error(L->r.doc, tn, L->r.d, "table '%s': give either 'file' or 'values'", name);
   int n[HQ_TABLE_MAXDIM];
   double scale[HQ_TABLE_MAXDIM], offset[HQ_TABLE_MAXDIM];
   for (int i = 0; i < in->n; i++) {
     hq_ynode *b = bpn->items[i];
-    if ((s = hq_load_expect(L, b, HQ_YNODE_MAPPING, "breakpoint list"))) return s;
+    if ((s = hq_yread_expect(&L->r, b, HQ_YNODE_MAPPING, "breakpoint list"))) return s;
     hq_unit u = {1, 0, HQ_DIM_NONE};
     hq_ynode *un = hq_ynode_get(b, "unit");
     if (un && (s = parse_unit_node(L, un, &u))) return s;
     hq_dim want;
     if (input_dimension(m, mt->input_text[i], &want) && !hq_dim_equal(want, u.dim)) {
       char w[64], g[64];
-      return hq_ynode_error(L->doc, un ? un : b, L->d, "breakpoints of '%s' need a unit of %s, got %s", mt->input_text[i],
+      return hq_ynode_error(L->r.doc, un ? un : b, L->r.d, "breakpoints of '%s' need a unit of %s, got %s", mt->input_text[i],
                             hq_dim_describe(want, w, sizeof w), un ? hq_dim_describe(u.dim, g, sizeof g) : "no unit");
     }
     scale[i] = mt->bp_scale[i] = u.scale;
@@ -206,29 +206,29 @@ static hq_status load_table(hq_load *L, const char *name, hq_ynode *keyn, hq_yno
     if (un) snprintf(mt->bp_unit[i], sizeof mt->bp_unit[i], "%s", un->text);
     hq_ynode *vals = hq_ynode_get(b, "values");
     if (vals && fn && i == 0) /* the table is sized from the file's rows */
-      return hq_ynode_error(L->doc, vals, L->d,
+      return hq_ynode_error(L->r.doc, vals, L->r.d,
                             "the first input's breakpoints come from the file's first column: remove 'values' here");
     if (vals) {
-      if ((s = hq_load_expect(L, vals, HQ_YNODE_SEQUENCE, "breakpoint values"))) return s;
+      if ((s = hq_yread_expect(&L->r, vals, HQ_YNODE_SEQUENCE, "breakpoint values"))) return s;
       n[i] = vals->n;
-      if (n[i] < 2) return hq_ynode_error(L->doc, vals, L->d, "at least 2 breakpoints are needed");
+      if (n[i] < 2) return hq_ynode_error(L->r.doc, vals, L->r.d, "at least 2 breakpoints are needed");
     } else if (fn && i == 0) {
       n[0] = csv_rows(L, fn);
       if (n[0] < 0) n[0] = 2; /* the CSV read below reports the real problem */
     } else
-      return hq_ynode_error(L->doc, b, L->d, "breakpoints of input %d: missing key 'values'%s", i + 1,
+      return hq_ynode_error(L->r.doc, b, L->r.d, "breakpoints of input %d: missing key 'values'%s", i + 1,
                             fn ? " (only the first input's come from the file)" : "");
     static const char *const keys[] = {"unit", "values", NULL};
-    if ((s = hq_ynode_check_keys(L->doc, b, "breakpoint list", keys, L->d))) return s;
+    if ((s = hq_ynode_check_keys(L->r.doc, b, "breakpoint list", keys, L->r.d))) return s;
   }
   hq_table *t = mt->table = hq_table_alloc(in->n, n);
-  if (!t) return hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!t) return hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   for (int i = 0; i < in->n; i++) {
     hq_ynode *vals = hq_ynode_get(bpn->items[i], "values");
     for (int k = 0; vals && k < n[i]; k++) {
       if ((s = load_number(L, vals->items[k], scale[i], offset[i], &t->bp[i][k]))) return s;
       if (k > 0 && !(t->bp[i][k] > t->bp[i][k - 1])) /* named here, at the value, in the units written */
-        return hq_ynode_error(L->doc, vals->items[k], L->d, "breakpoints of input %d are not increasing%s: %g after %g",
+        return hq_ynode_error(L->r.doc, vals->items[k], L->r.d, "breakpoints of input %d are not increasing%s: %g after %g",
                               i + 1, t->bp[i][k] == t->bp[i][k - 1] ? " (duplicate)" : "",
                               (t->bp[i][k] - offset[i]) / scale[i], (t->bp[i][k - 1] - offset[i]) / scale[i]);
     }
@@ -246,46 +246,46 @@ static hq_status load_table(hq_load *L, const char *name, hq_ynode *keyn, hq_yno
   t->interp = HQ_INTERP_LINEAR;
   hq_ynode *ip = hq_ynode_get(tn, "interpolation");
   if (ip) {
-    if ((s = hq_load_scalar(L, ip, "interpolation"))) return s;
+    if ((s = hq_yread_scalar(&L->r, ip, "interpolation"))) return s;
     if (strcmp(ip->text, "linear") == 0) t->interp = HQ_INTERP_LINEAR;
     else if (strcmp(ip->text, "nearest") == 0) t->interp = HQ_INTERP_NEAREST;
     else if (strcmp(ip->text, "spline") == 0) t->interp = HQ_INTERP_SPLINE;
-    else return hq_ynode_error(L->doc, ip, L->d, "interpolation: expected linear, nearest or spline, got '%s'", ip->text);
+    else return hq_ynode_error(L->r.doc, ip, L->r.d, "interpolation: expected linear, nearest or spline, got '%s'", ip->text);
   }
   hq_ynode *out;
-  if ((s = hq_load_require(L, tn, "outside", "table (what happens outside its range: clamp, linear or error)", &out)))
+  if ((s = hq_yread_require(&L->r, tn, "outside", "table (what happens outside its range: clamp, linear or error)", &out)))
     return s;
   for (int i = 0; i < in->n; i++) {
     hq_ynode *p = out;
     if (out->kind == HQ_YNODE_SEQUENCE) {
-      if (out->n != in->n) return hq_ynode_error(L->doc, out, L->d, "outside: one policy, or one per input (%d)", in->n);
+      if (out->n != in->n) return hq_ynode_error(L->r.doc, out, L->r.d, "outside: one policy, or one per input (%d)", in->n);
       p = out->items[i];
     }
-    if ((s = hq_load_scalar(L, p, "outside"))) return s;
+    if ((s = hq_yread_scalar(&L->r, p, "outside"))) return s;
     if (strcmp(p->text, "clamp") == 0) t->range[i] = HQ_RANGE_CLAMP;
     else if (strcmp(p->text, "linear") == 0) t->range[i] = HQ_RANGE_LINEAR;
     else if (strcmp(p->text, "error") == 0) t->range[i] = HQ_RANGE_ERROR;
-    else return hq_ynode_error(L->doc, p, L->d, "outside: expected clamp, linear or error, got '%s'", p->text);
+    else return hq_ynode_error(L->r.doc, p, L->r.d, "outside: expected clamp, linear or error, got '%s'", p->text);
   }
   char err[300];
   if (hq_table_prepare(t, err, sizeof err))
-    return hq_diag_set(L->d, HQ_EINPUT, L->doc->path, keyn->line, keyn->column, "table '%s'%s%s: %s", name,
+    return hq_diag_set(L->r.d, HQ_EINPUT, L->r.doc->path, keyn->line, keyn->column, "table '%s'%s%s: %s", name,
                        fn ? " from " : "", fn ? fn->text : "", err);
   static const char *const keys[] = {"inputs", "breakpoints", "file", "column", "values", "unit", "interpolation",
                                      "outside", "description", "source", NULL};
   hq_ynode_get(tn, "description");
   hq_ynode_get(tn, "source");
-  return hq_ynode_check_keys(L->doc, tn, "table", keys, L->d);
+  return hq_ynode_check_keys(L->r.doc, tn, "table", keys, L->r.d);
 }
 
 hq_status hq_load_tables(hq_load *L, hq_ynode *tables)
 {
   hq_model *m = L->m;
   if (!tables) return HQ_OK;
-  hq_status s = hq_load_expect(L, tables, HQ_YNODE_MAPPING, "tables");
+  hq_status s = hq_yread_expect(&L->r, tables, HQ_YNODE_MAPPING, "tables");
   if (s) return s;
   m->tables = calloc((size_t)tables->n + 1, sizeof *m->tables);
-  if (!m->tables) return hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!m->tables) return hq_diag_set(L->r.d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   for (int i = 0; i < tables->n; i++) {
     tables->keys[i]->used = 1;
     m->ntables = i + 1;
