@@ -104,12 +104,29 @@ void hq_control_law_free(hq_control_law *law);
 /* The aircraft's law's name ("mixing" for the model's own). */
 const char *hq_control_law_name(const hq_aircraft *ac);
 
+/* The model's mixing for one effector: sum_i gain_i u_input_i, before the stops. (Inline: the
+ * equations of motion's hot path, when the aircraft has no other law.) */
+static inline double hq_control_mixing_command(const hq_effector *e, const double *u)
+{
+  double c = 0;
+  for (int i = 0; i < e->ninputs; i++) c += e->gain[i] * u[e->input[i]];
+  return c;
+}
+
 /* Effector commands of the aircraft's law, before the stops (x may be NULL). */
 void hq_control_commands(const hq_aircraft *ac, const double *u, const double *x, double *cmd);
 /* Effector commands within the effectors' stops: what the actuators follow. */
 void hq_control_effector_commands(const hq_aircraft *ac, const double *u, const double *x, double *cmd);
-/* Throttle of engine e: the sum of the throttle inputs that drive it, within 0..1. */
-double hq_control_engine_throttle(const hq_aircraft *ac, int e, const double *u);
+/* Throttle of engine e: the sum of the throttle inputs that drive it, within 0..1. (Inline:
+ * the equations of motion call it per engine and evaluation.) */
+static inline double hq_control_engine_throttle(const hq_aircraft *ac, int e, const double *u)
+{
+  const hq_model *m = ac->model;
+  double t = 0;
+  for (int i = 0; i < m->ninputs; i++)
+    if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) t += u[i];
+  return t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
+}
 /* The linear sensitivity of the commands to the inputs at u = 0: gain[k][i] = d cmd_k / d u_i
  * (exact for a linear law such as the mixing; a secant over one unit otherwise). */
 void hq_control_gains(const hq_aircraft *ac, double gain[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS]);

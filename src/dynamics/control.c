@@ -13,12 +13,7 @@ static void mixing_commands(const void *state, const hq_aircraft *ac, const doub
   (void)state;
   (void)x;
   const hq_model *m = ac->model;
-  for (int k = 0; k < m->neffectors; k++) {
-    const hq_effector *e = &m->effectors[k];
-    double c = 0;
-    for (int i = 0; i < e->ninputs; i++) c += e->gain[i] * u[e->input[i]];
-    cmd[k] = c;
-  }
+  for (int k = 0; k < m->neffectors; k++) cmd[k] = hq_control_mixing_command(&m->effectors[k], u);
 }
 
 static const hq_control_law_type mixing_type = {"mixing", NULL, NULL, mixing_commands};
@@ -62,17 +57,15 @@ void hq_control_commands(const hq_aircraft *ac, const double *u, const double *x
 void hq_control_effector_commands(const hq_aircraft *ac, const double *u, const double *x, double *cmd)
 {
   const hq_model *m = ac->model;
-  hq_control_commands(ac, u, x, cmd);
-  for (int k = 0; k < m->neffectors; k++) cmd[k] = hq_clamp(cmd[k], m->effectors[k].min, m->effectors[k].max);
-}
-
-double hq_control_engine_throttle(const hq_aircraft *ac, int e, const double *u)
-{
-  const hq_model *m = ac->model;
-  double t = 0;
-  for (int i = 0; i < m->ninputs; i++)
-    if (m->inputs[i].is_throttle && (m->inputs[i].engine < 0 || m->inputs[i].engine == e)) t += u[i];
-  return hq_clamp(t, 0.0, 1.0);
+  if (ac->law) {
+    ac->law->type->commands(ac->law->state, ac, u, x, cmd);
+    for (int k = 0; k < m->neffectors; k++) cmd[k] = hq_clamp(cmd[k], m->effectors[k].min, m->effectors[k].max);
+    return;
+  }
+  for (int k = 0; k < m->neffectors; k++) {
+    const hq_effector *e = &m->effectors[k];
+    cmd[k] = hq_clamp(hq_control_mixing_command(e, u), e->min, e->max);
+  }
 }
 
 void hq_control_gains(const hq_aircraft *ac, double gain[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS])

@@ -16,10 +16,11 @@ static void actuator_rates(const hq_aircraft *ac, const double *x, const double 
 {
   const hq_model *m = ac->model;
   double cmds[HQ_AC_MAX_EFFECTORS];
-  hq_control_effector_commands(ac, u, x, cmds);
+  if (ac->law) hq_control_effector_commands(ac, u, x, cmds);
   for (int k = 0; k < m->neffectors; k++) {
     const hq_effector *e = &m->effectors[k];
-    double cmd = cmds[k];
+    /* the control path's commands; the model's mixing inline, as hq_control_effector_commands has it */
+    double cmd = ac->law ? cmds[k] : hq_clamp(hq_control_mixing_command(e, u), e->min, e->max);
     int s = ac->effector_state[k];
     if (s < 0) { defl[k] = cmd; continue; }
     double pos = hq_clamp(x[s], e->min, e->max);
@@ -74,7 +75,7 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   hq_status s = hq_air_data(m, vt, alpha, beta, x[HQ_X_ALT], p, q, r, &y->air, NULL);
   if (s) return s;
   actuator_rates(ac, x, u, xdot, y->deflection);
-  s = hq_aircraft_aero_eval(ac, &y->air, y->deflection, &y->aero);
+  s = hq_aero_eval(m, ac->dataset, ac->mass.cg, ac->config, &y->air, y->deflection, &y->aero);
   y->range_flags = y->aero.range_flags;
   y->range_table = y->aero.range_table;
   if (s) return s;
@@ -88,7 +89,7 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
     int st = ac->engine_state[e];
     double es = st >= 0 ? x[st] : hq_engine_steady_state(m, e, thr);
     if (st >= 0) xdot[st] = hq_engine_state_rate(m, e, es, thr);
-    double T = hq_aircraft_engine_thrust(ac, e, es, &y->air, &y->range_flags);
+    double T = ac->engine_failed & (1u << e) ? 0.0 : hq_engine_thrust(m, e, es, &y->air, &y->range_flags);
     y->thrust[e] = T;
     y->power[e] = es;
     double f[3] = {T * en->direction[0], T * en->direction[1], T * en->direction[2]};
