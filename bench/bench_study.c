@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 static double now(void)
 {

@@ -3,7 +3,7 @@
  * tapered wing (2 x 75 strips x 10 chordwise) with a trailing-edge region cut into 8 parts and
  * 4 hinge lines (32 right-hand sides) plus the 6 + 2 of a full solution. Prints seconds. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/lattice.h"
 
 #include <stdio.h>
 #include <time.h>

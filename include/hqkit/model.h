@@ -5,9 +5,9 @@
 #ifndef HQKIT_MODEL_H
 #define HQKIT_MODEL_H
 
-#include "hqkit/diag.h"
-#include "hqkit/expr.h"
-#include "hqkit/table.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/core/expr.h"
+#include "hqkit/core/table.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -5,8 +5,8 @@
 #ifndef HQKIT_CLI_H
 #define HQKIT_CLI_H
 
-#include "hqkit/diag.h"
-#include "hqkit/units.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/core/units.h"
 
 /* Print "hqkit: <file:line:col: error: message>" to stderr and return d->status as exit code. */
 int hq_cli_fail(const hq_diag *d);

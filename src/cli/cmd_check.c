@@ -6,7 +6,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/json.h"
+#include "hqkit/core/json.h"
 #include "hqkit/model.h"
 
 #define DEG (180.0 / M_PI)

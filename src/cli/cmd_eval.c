@@ -7,7 +7,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "hqkit/dynamics.h"
-#include "hqkit/json.h"
+#include "hqkit/core/json.h"
 
 #define DEG (180.0 / M_PI)
 

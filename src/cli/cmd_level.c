@@ -3,7 +3,7 @@
  * print the value, the limits per Level, the Level and the rule that decided.
  * The small command-line helpers are static here until the shared cli.c exists. */
 #include "cli/cli.h"
-#include "hqkit/criteria.h"
+#include "hqkit/hq.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -6,9 +6,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/atomic_file.h"
-#include "hqkit/linearize.h"
-#include "hqkit/statespace.h"
+#include "hqkit/core/atomic_file.h"
+#include "hqkit/linear/linearize.h"
+#include "hqkit/linear/statespace.h"
 
 static const char *help =
   "usage: hqkit linearize MODEL.yaml SPEED [options]\n\n"

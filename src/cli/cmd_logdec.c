@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "hqkit/json.h"
-#include "hqkit/logdec.h"
+#include "hqkit/core/json.h"
+#include "hqkit/signal.h"
 
 #include "commands.h"
 

@@ -6,7 +6,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 #define DEG (180.0 / M_PI)
 

@@ -6,8 +6,8 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/atomic_file.h"
-#include "hqkit/regress.h"
+#include "hqkit/core/atomic_file.h"
+#include "hqkit/study/regress.h"
 
 static const char *help =
   "usage: hqkit regress BASELINE.json CURRENT.json [--rel R] [--abs A] [--junit FILE] [--quiet]\n\n"

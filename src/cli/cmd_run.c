@@ -6,7 +6,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 static const char *help =
   "usage: hqkit run ANALYSIS.yaml [--output DIR] [--threads N]\n\n"

@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "hqkit/atmos.h"
-#include "hqkit/json.h"
+#include "hqkit/core/json.h"
 #include "hqkit/trim.h"
 
 #define DEG (180.0 / M_PI)

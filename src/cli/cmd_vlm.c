@@ -9,9 +9,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "hqkit/apparent_mass_key.h"
-#include "hqkit/vlm.h"
-#include "hqkit/vlm_tables.h"
+#include "hqkit/core/apparent_mass_key.h"
+#include "hqkit/vlm/lattice.h"
+#include "hqkit/vlm/tables.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The apparent-mass entry names, in one place for the reader and the writer. */
-#include "hqkit/apparent_mass_key.h"
+#include "hqkit/core/apparent_mass_key.h"
 
 #include <stddef.h>
 

@@ -2,7 +2,7 @@
 /* Atomic output: write "<path>.tmp.<pid>", rename over <path> when complete (rename is
  * atomic within a file system on POSIX), remove the temporary file on any failure. */
 #define _POSIX_C_SOURCE 200809L
-#include "hqkit/atomic_file.h"
+#include "hqkit/core/atomic_file.h"
 
 #include <errno.h>
 #include <stdio.h>

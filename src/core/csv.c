@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Numeric CSV reader: the whole file is read once, split in lines, and every cell is
  * checked, so an error names file, line and column. */
-#include "hqkit/csv.h"
+#include "hqkit/core/csv.h"
 
 #include <ctype.h>
 #include <errno.h>

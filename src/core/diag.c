@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #include <stdarg.h>
 #include <stdio.h>

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Expression compiler (recursive descent, grammar in expr.h) to a postfix stack program
  * whose depth is bounded at compile time, and its allocation-free evaluator. */
-#include "hqkit/expr.h"
+#include "hqkit/core/expr.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/units.h"
+#include "hqkit/core/units.h"
 
 enum {
   OP_PUSH, OP_LOAD, OP_NEG, OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_POW,

@@ -2,7 +2,7 @@
 /* Streaming JSON writer. Layout: one item per line, two-space indentation, empty
  * containers as {} and [], quantities inline. Output bytes depend only on the calls made
  * (numbers %.10g in the C locale, negative zero as 0), so reports compare byte for byte. */
-#include "hqkit/json.h"
+#include "hqkit/core/json.h"
 
 #include <math.h>
 #include <stdio.h>

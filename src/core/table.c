@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Gridded tables: multilinear, nearest and (1-D) natural cubic spline lookup with a range
  * policy per dimension. Evaluation touches only the table and the caller's stack. */
-#include "hqkit/table.h"
+#include "hqkit/core/table.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -3,7 +3,7 @@
  * NIST Special Publication 811 (2008 ed.), "Guide for the Use of the International System of
  * Units", Appendix B.8/B.9 (factors for units listed alphabetically / by kind of quantity);
  * "exact" means SP 811 prints the factor in bold (exact by definition). */
-#include "hqkit/units.h"
+#include "hqkit/core/units.h"
 
 #include <ctype.h>
 #include <math.h>

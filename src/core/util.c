@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/util.h"
+#include "hqkit/core/util.h"
 
 void *hq_zalloc(size_t count, size_t size) { return calloc(count ? count : 1, size ? size : 1); }
 

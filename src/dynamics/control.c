@@ -5,7 +5,7 @@
 #include <stdlib.h>
 
 #include "hqkit/dynamics.h"
-#include "hqkit/util.h"
+#include "hqkit/core/util.h"
 
 /* cmd_k = sum_i gain_ki u_i, in the order of the model's mixing entries */
 static void mixing_commands(const void *state, const hq_aircraft *ac, const double *u, const double *x, double *cmd)

@@ -8,7 +8,7 @@
 #include <math.h>
 
 #include "hqkit/dynamics.h"
-#include "hqkit/util.h"
+#include "hqkit/core/util.h"
 
 /* Actuator states: first order with a rate limit; second order with position and rate limits
  * applied to the states (the rate state stops at its limit, the position at its stops). */

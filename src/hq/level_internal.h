@@ -3,7 +3,7 @@
 #ifndef HQ_LEVEL_INTERNAL_H
 #define HQ_LEVEL_INTERNAL_H
 
-#include "hqkit/criteria.h"
+#include "hqkit/hq.h"
 
 /* Start a result: no terms, level 0 (unset), empty rule and note. */
 void hq_criteria_result_init(hq_level_result *r, const char *criterion, const char *source);

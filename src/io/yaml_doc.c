@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libyaml event stream -> position-carrying tree. */
-#include "hqkit/yaml_doc.h"
+#include "hqkit/io.h"
 
 #include <errno.h>
 #include <stdarg.h>

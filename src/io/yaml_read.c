@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hqkit/yaml_doc.h"
+#include "hqkit/io.h"
 
 hq_status hq_yread_scalar(const hq_yread *L, hq_ynode *n, const char *what)
 {

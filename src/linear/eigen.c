@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/statespace.h"
+#include "hqkit/linear/statespace.h"
 
 struct hq_eigen_workspace {
   size_t n;

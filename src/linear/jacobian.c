@@ -20,7 +20,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 
 struct hq_jacobian_workspace {
   size_t nz, nf;

@@ -27,7 +27,7 @@
 #include <string.h>
 
 #include "hqkit/dynamics.h"
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 
 #define DEG (M_PI / 180.0)
 

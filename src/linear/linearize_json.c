@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 
 static void column(FILE *f, const char *name, const char *unit, const hq_jac_column *c, int last)
 {

@@ -57,7 +57,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/modes.h"
+#include "hqkit/linear/modes.h"
 
 /* Thresholds of the rules above (dimensionless shares and ratios; hqkit's choice, tested on
  * the F-16 (Stevens & Lewis) and AVL plane models in tests/linear). */

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/statespace.h"
+#include "hqkit/linear/statespace.h"
 
 static const char *kind_name(hq_ss_kind k) {
   return k == HQ_SS_STATE ? "state" : k == HQ_SS_INPUT ? "input" : "output";

@@ -4,8 +4,8 @@
 #define HQKIT_MODEL_LOAD_H
 
 #include "hqkit/model.h"
-#include "hqkit/units.h"
-#include "hqkit/yaml_doc.h"
+#include "hqkit/core/units.h"
+#include "hqkit/io.h"
 
 /* The model's fixed maxima (hqkit/model.h), as the loader names them. */
 #define HQ_MAX_ENGINES HQ_MODEL_MAX_ENGINES

@@ -8,7 +8,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "hqkit/apparent_mass_key.h"
+#include "hqkit/core/apparent_mass_key.h"
 #include "load.h"
 
 /* Eigenvalues of a symmetric 6 x 6 matrix by cyclic Jacobi rotations (enough for a load-time

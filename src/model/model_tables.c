@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/csv.h"
+#include "hqkit/core/csv.h"
 #include "load.h"
 
 /* Dimension of a table input written as a plain variable, abs(variable) or -variable;

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/svg.h"
+#include "hqkit/plot.h"
 
 /* Okabe, M. and Ito, K. (2008), Color Universal Design, https://jfly.uni-koeln.de/color/:
  * blue, vermillion, bluish green, orange, reddish purple, sky blue, black, yellow (yellow last:

@@ -4,7 +4,7 @@
  * labels", Graphics Gems, 1990). */
 #include <math.h>
 
-#include "hqkit/svg.h"
+#include "hqkit/plot.h"
 
 int hq_plot_nice_ticks(double lo, double hi, int target, double *first, double *step) {
   if (!isfinite(lo) || !isfinite(hi) || lo > hi || target < 1) return 0;

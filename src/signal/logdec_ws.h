@@ -8,7 +8,7 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
 
-#include "hqkit/logdec.h"
+#include "hqkit/signal.h"
 
 /* Per-extremum working data: the local polynomial x - slope u = sum c_k u^k, u = t - tc. */
 typedef struct {

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/csv.h"
-#include "hqkit/logdec.h"
+#include "hqkit/core/csv.h"
+#include "hqkit/signal.h"
 
 #define PI 3.14159265358979323846
 

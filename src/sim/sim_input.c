@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/logdec.h"
+#include "hqkit/signal.h"
 #include "sim/sim_internal.h"
 
 static const char *const shape_names[] = {"step", "pulse", "doublet", "3-2-1-1", "ramp", "table"};

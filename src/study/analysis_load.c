@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/analysis.h"
+#include "hqkit/study/analysis.h"
 #include "hqkit/sim.h"
-#include "hqkit/yaml_doc.h"
+#include "hqkit/io.h"
 
 /* The analysis file being read, with the model it names (for name look-ups). */
 typedef struct {

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 void hq_analysis_condition_flight(const hq_model *m, const hq_analysis_condition *cd, hq_condition *c)
 {

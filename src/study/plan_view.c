@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/study.h"
-#include "hqkit/svg.h"
+#include "hqkit/study/run.h"
+#include "hqkit/plot.h"
 
 static const hq_avl_control *control_at(const hq_avl_section *sec, int index)
 {

@@ -4,9 +4,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hqkit/logdec.h"
+#include "hqkit/signal.h"
 #include "hqkit/sim.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 const char *const hq_crit_names[HQ_NCRIT] = {"short-period", "cap", "phugoid", "roll-mode",
                                               "spiral", "roll-spiral", "dutch-roll", "dutch-roll-sim"};

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/regress.h"
-#include "hqkit/yaml_doc.h"
+#include "hqkit/study/regress.h"
+#include "hqkit/io.h"
 
 static const char *text_of(hq_ynode *m, const char *key)
 {

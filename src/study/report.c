@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hqkit/atomic_file.h"
-#include "hqkit/study.h"
+#include "hqkit/core/atomic_file.h"
+#include "hqkit/study/run.h"
 #include "report_internal.h"
 
 #define DEG (180.0 / M_PI)

@@ -5,7 +5,7 @@
 
 #include <stdio.h>
 
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_study *s, hq_category cat, hq_diag *d);
 hq_status hq_report_root_map(FILE *f, const hq_analysis *a, const hq_study *s, hq_diag *d);

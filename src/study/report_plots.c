@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/svg.h"
+#include "hqkit/plot.h"
 #include "report_internal.h"
 
 #define MAXSERIES 16

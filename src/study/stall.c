@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "hqkit/atmos.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 #define DEG (180.0 / M_PI)
 

@@ -7,7 +7,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 typedef struct {
   const hq_analysis *a;

@@ -3,7 +3,7 @@
  * a header of five data lines, then keyword blocks of which only the first four letters
  * count. Data lines may carry trailing text after their numbers (a common habit in the
  * distributed files), so a data line is read as "leading numbers, rest ignored". */
-#include "hqkit/avl.h"
+#include "hqkit/vlm/avl.h"
 #include "vlm_internal.h"
 
 #include <ctype.h>

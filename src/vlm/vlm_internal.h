@@ -3,8 +3,8 @@
 #ifndef HQKIT_VLM_INTERNAL_H
 #define HQKIT_VLM_INTERNAL_H
 
-#include "hqkit/avl.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/avl.h"
+#include "hqkit/vlm/lattice.h"
 
 #include <stddef.h>
 

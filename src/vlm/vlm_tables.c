@@ -7,9 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hqkit/atomic_file.h"
-#include "hqkit/apparent_mass_key.h"
-#include "hqkit/vlm_tables.h"
+#include "hqkit/core/atomic_file.h"
+#include "hqkit/core/apparent_mass_key.h"
+#include "hqkit/vlm/tables.h"
 
 static const char *const coef_names[HQ_VLMT_NCOEF] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
 /* the lattice's body-axis outputs, in the order above */

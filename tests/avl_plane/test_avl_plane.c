@@ -40,12 +40,12 @@
 #include <stdlib.h>
 
 #include "hqkit/atmos.h"
-#include "hqkit/avl.h"
-#include "hqkit/linearize.h"
-#include "hqkit/modes.h"
-#include "hqkit/statespace.h"
+#include "hqkit/vlm/avl.h"
+#include "hqkit/linear/linearize.h"
+#include "hqkit/linear/modes.h"
+#include "hqkit/linear/statespace.h"
 #include "hqkit/trim.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/lattice.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

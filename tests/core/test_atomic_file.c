@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Atomic output files and mkdir -p, in a fresh directory made with mkdtemp. */
 #define _POSIX_C_SOURCE 200809L
-#include "hqkit/atomic_file.h"
+#include "hqkit/core/atomic_file.h"
 
 #include <stdlib.h>
 #include <sys/stat.h>

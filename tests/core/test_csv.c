@@ -2,7 +2,7 @@
 /* CSV reader: layout tolerance (CRLF, blanks, comments, spaces, quoted names) and every
  * error with its file:line:column. Input files are written by the test with mkstemp. */
 #define _POSIX_C_SOURCE 200809L
-#include "hqkit/csv.h"
+#include "hqkit/core/csv.h"
 
 #include <stdlib.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Expressions: precedence and associativity, functions, unit-suffixed numbers, variables,
  * and the compile errors with their offsets. */
-#include "hqkit/expr.h"
+#include "hqkit/core/expr.h"
 
 #include "check.h"
 

@@ -3,7 +3,7 @@
  * correctly rounded x*x (written x^2 or pow(x, 2)), "k - x^2" gets its own shape, and the other
  * shapes (variable, abs, x*k, x/k) are recognised. */
 #include "check.h"
-#include "hqkit/expr.h"
+#include "hqkit/core/expr.h"
 
 static int lookup(const char *name, int len, void *ctx)
 {

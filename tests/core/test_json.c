@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* JSON writer: exact bytes for nesting, empty containers, escaping, number formatting. */
 #define _POSIX_C_SOURCE 200809L
-#include "hqkit/json.h"
+#include "hqkit/core/json.h"
 
 #include <stdlib.h>
 

@@ -2,7 +2,7 @@
 /* Table lookup: hand-computed 1-D/2-D values, multilinear exactness in 3-D and 6-D, every
  * range policy, the out-of-range mask, nearest, the natural spline (hand values and GSL's
  * cspline as an independent reference), bad tables, and no allocation inside eval. */
-#include "hqkit/table.h"
+#include "hqkit/core/table.h"
 
 #include <gsl/gsl_interp.h>
 #include <stdlib.h>

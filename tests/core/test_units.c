@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Unit parsing: every factor against NIST SP 811 (2008) App. B, dimension checks and the
  * error messages/offsets that model-file users will see. */
-#include "hqkit/units.h"
+#include "hqkit/core/units.h"
 
 #include "check.h"
 

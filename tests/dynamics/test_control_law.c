@@ -10,7 +10,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 #include "hqkit/sim.h"
 #include "hqkit/trim.h"
 #include "load_model.h"

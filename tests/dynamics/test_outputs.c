@@ -5,7 +5,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "check.h"
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 #include "hqkit/sim.h"
 #include "load_model.h"
 

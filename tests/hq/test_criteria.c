@@ -4,7 +4,7 @@
  * side. Inclusive criteria pass on the boundary, strict ones (Dutch roll, spiral, roll-spiral)
  * fail on it; "up"/"dn" are the adjacent doubles. */
 #include "check.h"
-#include "hqkit/criteria.h"
+#include "hqkit/hq.h"
 
 #include <math.h>
 

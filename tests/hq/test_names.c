@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parsing and naming of aircraft Classes, Categories, flight phases, speed ranges. */
 #include "check.h"
-#include "hqkit/criteria.h"
+#include "hqkit/hq.h"
 
 int main(void)
 {

@@ -4,7 +4,7 @@
 #include <complex.h>
 
 #include "check.h"
-#include "hqkit/statespace.h"
+#include "hqkit/linear/statespace.h"
 #include "lin_data.h"
 
 #define DATA "tests/linear/data/"

@@ -7,7 +7,7 @@
 
 #include "check.h"
 #include "hqkit/dynamics.h"
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 
 #define DEG (M_PI / 180.0)
 #define FT 0.3048

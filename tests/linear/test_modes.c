@@ -4,7 +4,7 @@
 #include <complex.h>
 
 #include "check.h"
-#include "hqkit/modes.h"
+#include "hqkit/linear/modes.h"
 #include "lin_data.h"
 
 #define DATA "tests/linear/data/"

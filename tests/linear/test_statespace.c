@@ -3,7 +3,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "hqkit/statespace.h"
+#include "hqkit/linear/statespace.h"
 
 /* Writer output into a string (tmpfile keeps the test free of fixed paths). */
 static char text[8192];

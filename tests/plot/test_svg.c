@@ -5,7 +5,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "hqkit/svg.h"
+#include "hqkit/plot.h"
 
 /* Whole output of one write, NUL-terminated (caller frees). */
 static char *render(const hq_plot *p, hq_status *st) {

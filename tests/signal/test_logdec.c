@@ -11,7 +11,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "check.h"
-#include "hqkit/logdec.h"
+#include "hqkit/signal.h"
 
 #define M_PI 3.14159265358979323846
 

@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "check.h"
-#include "hqkit/logdec.h"
+#include "hqkit/signal.h"
 
 #define DEG (3.14159265358979323846 / 180)
 

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "hqkit/csv.h"
-#include "hqkit/logdec.h"
+#include "hqkit/core/csv.h"
+#include "hqkit/signal.h"
 #include "hqkit/sim.h"
 
 #define DEG (M_PI / 180.0)

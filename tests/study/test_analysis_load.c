@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "hqkit/analysis.h"
+#include "hqkit/study/analysis.h"
 
 static void bad(const char *file, hq_status status, int line, int col, const char *text)
 {

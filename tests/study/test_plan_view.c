@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "check.h"
-#include "hqkit/study.h"
-#include "hqkit/svg.h"
+#include "hqkit/study/run.h"
+#include "hqkit/plot.h"
 
 static long count(const char *s, const char *what)
 {

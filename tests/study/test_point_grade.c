@@ -2,7 +2,7 @@
 /* hq_point_grade on constructed modes with known Levels (MIL-F-8785C thresholds as in
  * ../shared/spec/hq-criteria.md): each mode kind, split real roots, the worst Level. */
 #include "check.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 static hq_mode mode(hq_mode_kind kind, double re, double im)
 {

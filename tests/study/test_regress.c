@@ -2,7 +2,7 @@
 /* hq_regress_compare on small constructed results: unchanged within tolerance, a moved
  * eigenvalue, a changed Level, lost modes and points, a malformed file. */
 #include "check.h"
-#include "hqkit/regress.h"
+#include "hqkit/study/regress.h"
 
 static int compare(const char *cur, hq_regress_summary *s, hq_status *st)
 {

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 /* The twin at its own CG (0.25 MAC, the moment reference) with the elevator on its -25 deg stop,
  * level flight: Cm0 + Cma a + Cmde de + z_T T / (q S c) = 0 (engines 0.5 m below the CG),

@@ -7,7 +7,7 @@
 #include "cmd_capture.h"
 
 #include "commands.h"
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 /* Run "trim" with the given NULL-terminated arguments; returns the exit code. */
 static int run(const char *first, ...)

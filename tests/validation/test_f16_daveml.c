@@ -4,7 +4,7 @@
  * file models/f16/f16.yaml and its build-up, dataset daveml-2004 (older Cl table; the check
  * cases need it, see the data README). Source tolerance: 1e-6 on every coefficient. */
 #include "check.h"
-#include "hqkit/csv.h"
+#include "hqkit/core/csv.h"
 #include "hqkit/dynamics.h"
 
 #define DEG (M_PI / 180.0)

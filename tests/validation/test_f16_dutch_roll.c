@@ -6,7 +6,7 @@
  * eigenvalue of the linear model at the same trim (the issue's tolerance). The linear Dutch
  * roll itself is checked against the published lateral model (xcg 0.35) in test_f16_linear. */
 #include "check.h"
-#include "hqkit/study.h"
+#include "hqkit/study/run.h"
 
 #define DEG (M_PI / 180.0)
 

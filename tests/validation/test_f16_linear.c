@@ -15,7 +15,7 @@
  * absolute for entries printed as zero or with one significant digit; eigenvalues within 1 %. */
 #include "check.h"
 #include "hqkit/dynamics.h"
-#include "hqkit/linearize.h"
+#include "hqkit/linear/linearize.h"
 
 #define DEG (M_PI / 180.0)
 #define FT 0.3048

@@ -26,7 +26,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "hqkit/csv.h"
+#include "hqkit/core/csv.h"
 #include "hqkit/sim.h"
 
 #define DEG (M_PI / 180.0)

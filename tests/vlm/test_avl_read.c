@@ -2,8 +2,8 @@
 /* AVL geometry reader: the distributed files read to the right numbers, and every bad input
  * is an HQ_EINPUT (or HQ_EIO) naming file, line and column. */
 #include "check.h"
-#include "hqkit/avl.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/avl.h"
+#include "hqkit/vlm/lattice.h"
 
 #include <stdio.h>
 

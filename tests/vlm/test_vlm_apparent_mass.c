@@ -10,9 +10,9 @@
 #include "check.h"
 #include "alloc_count.h"
 #include "cmd_capture.h"
-#include "hqkit/apparent_mass_key.h"
-#include "hqkit/vlm.h"
-#include "hqkit/vlm_tables.h"
+#include "hqkit/core/apparent_mass_key.h"
+#include "hqkit/vlm/lattice.h"
+#include "hqkit/vlm/tables.h"
 
 #include <stdio.h>
 #include <stdlib.h>

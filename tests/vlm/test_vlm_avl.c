@@ -15,7 +15,7 @@
  * and no other derivative sees it. hqkit's VLM is inviscid (vlm.h: no profile drag anywhere),
  * so the comparison adds that term to hqkit's CYb: CYb_AVL = CYb_inviscid - CDvis. */
 #include "check.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/lattice.h"
 
 #include <stdlib.h>
 

@@ -3,7 +3,7 @@
  * wing against Kinner, symmetry of deflections, superposition of candidate strips, Y-image
  * symmetry against the duplicated full wing, Prandtl-Glauert scaling. */
 #include "check.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/lattice.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -7,8 +7,8 @@
  * derivative from a finite rate 1e-9 (the lattice is linear in the rates). */
 #define _POSIX_C_SOURCE 200809L
 #include "check.h"
-#include "hqkit/csv.h"
-#include "hqkit/vlm_tables.h"
+#include "hqkit/core/csv.h"
+#include "hqkit/vlm/tables.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -8,7 +8,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -4,7 +4,7 @@
 #ifndef HQKIT_CSV_H
 #define HQKIT_CSV_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

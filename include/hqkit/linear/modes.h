@@ -6,8 +6,8 @@
 
 #include <stddef.h>
 
-#include "hqkit/diag.h"
-#include "hqkit/statespace.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/linear/statespace.h"
 
 #ifdef __cplusplus
 extern "C" {

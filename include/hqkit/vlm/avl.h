@@ -13,7 +13,7 @@
 #ifndef HQKIT_AVL_H
 #define HQKIT_AVL_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -12,7 +12,7 @@
 
 #include "hqkit/dynamics.h"
 
-#include "hqkit/statespace.h"
+#include "hqkit/linear/statespace.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -15,7 +15,7 @@
 #ifndef HQKIT_EXPR_H
 #define HQKIT_EXPR_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

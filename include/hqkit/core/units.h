@@ -5,7 +5,7 @@
 #ifndef HQKIT_UNITS_H
 #define HQKIT_UNITS_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -4,8 +4,8 @@
 #ifndef HQKIT_YAML_DOC_H
 #define HQKIT_YAML_DOC_H
 
-#include "hqkit/diag.h"
-#include "hqkit/units.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/core/units.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -4,7 +4,7 @@
 #ifndef HQKIT_TABLE_H
 #define HQKIT_TABLE_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -10,8 +10,8 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "hqkit/diag.h"
-#include "hqkit/units.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/core/units.h"
 
 #ifdef __cplusplus
 extern "C" {

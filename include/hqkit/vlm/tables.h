@@ -18,9 +18,9 @@
 #ifndef HQKIT_VLM_TABLES_H
 #define HQKIT_VLM_TABLES_H
 
-#include "hqkit/avl.h"
-#include "hqkit/diag.h"
-#include "hqkit/vlm.h"
+#include "hqkit/vlm/avl.h"
+#include "hqkit/core/diag.h"
+#include "hqkit/vlm/lattice.h"
 
 #ifdef __cplusplus
 extern "C" {

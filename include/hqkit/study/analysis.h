@@ -6,7 +6,7 @@
 #define HQKIT_ANALYSIS_H
 
 #include "hqkit/atmos.h"
-#include "hqkit/criteria.h"
+#include "hqkit/hq.h"
 #include "hqkit/model.h"
 
 #ifdef __cplusplus

@@ -10,7 +10,7 @@
 
 #include <stdio.h>
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -21,7 +21,7 @@
 #ifndef HQKIT_CRITERIA_H
 #define HQKIT_CRITERIA_H
 
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -5,7 +5,7 @@
 #define HQKIT_ATOMIC_FILE_H
 
 #include <stdio.h>
-#include "hqkit/diag.h"
+#include "hqkit/core/diag.h"
 
 #ifdef __cplusplus
 extern "C" {
