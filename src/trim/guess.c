@@ -4,11 +4,10 @@
  * by secant steps, the thrust from VT' = 0 by regula falsi (VT' grows with thrust). */
 #include <math.h>
 
+#include "hqkit/util.h"
 #include "trim_internal.h"
 
 #define DEG (M_PI / 180.0)
-
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
 /* Lift coefficient (wind axes, up) at the last evaluation. */
 static double lift_coeff(const hq_trim_problem *p)
@@ -25,14 +24,14 @@ static void secant(hq_trim_problem *p, double *z, int j, int which, double targe
   double x0 = z[j], f0;
   if (hq_trim_eval(p, z, r)) return;
   f0 = (which < 0 ? lift_coeff(p) : r[which]) - target;
-  double x1 = clampd(x0 + dz, p->lo[j], p->hi[j]);
-  if (x1 == x0) x1 = clampd(x0 - dz, p->lo[j], p->hi[j]);
+  double x1 = hq_clamp(x0 + dz, p->lo[j], p->hi[j]);
+  if (x1 == x0) x1 = hq_clamp(x0 - dz, p->lo[j], p->hi[j]);
   for (int it = 0; it < iters && x1 != x0; it++) {
     z[j] = x1;
     if (hq_trim_eval(p, z, r)) { z[j] = x0; return; }
     double f1 = (which < 0 ? lift_coeff(p) : r[which]) - target;
     if (!(fabs(f1 - f0) > 0)) break;
-    double x2 = clampd(x1 - f1 * (x1 - x0) / (f1 - f0), p->lo[j], p->hi[j]);
+    double x2 = hq_clamp(x1 - f1 * (x1 - x0) / (f1 - f0), p->lo[j], p->hi[j]);
     x0 = x1;
     f0 = f1;
     x1 = x2;
@@ -45,9 +44,9 @@ void hq_trim_guess(hq_trim_problem *p, double *z)
   const hq_trim_target *t = &p->t;
   const hq_model *m = p->ac.model;
   double g = m->gravity, v = t->vt;
-  for (int j = 0; j < p->n; j++) z[j] = clampd(0.0, p->lo[j], p->hi[j]);
+  for (int j = 0; j < p->n; j++) z[j] = hq_clamp(0.0, p->lo[j], p->hi[j]);
   int ja = p->idx[HQ_TU_ALPHA], jp = p->idx[HQ_TU_AXIS + HQ_TRIM_PITCH], jt = p->idx[HQ_TU_AXIS + HQ_TRIM_THRUST];
-  z[ja] = clampd(2 * DEG, p->lo[ja], p->hi[ja]);
+  z[ja] = hq_clamp(2 * DEG, p->lo[ja], p->hi[ja]);
   if (jt >= 0) z[jt] = p->lo[jt] + 0.3 * (p->hi[jt] - p->lo[jt]);
 
   /* load factor of the manoeuvre, for the lift needed */

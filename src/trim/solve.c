@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "hqkit/util.h"
 #include "trim_internal.h"
 
 #define DEG (M_PI / 180.0)
@@ -28,8 +29,6 @@ static const struct {
   int max_tries;        /* lambda increases per iteration before giving up */
 } lm = {1e-7, 1e-3, 1e-4, 1e-20, 1e-3, 40};
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
-
 static double half_sq(const double *r, int m)
 {
   double s = 0;
@@ -42,33 +41,6 @@ static double max_abs(const double *r, int m)
   double s = 0;
   for (int i = 0; i < m; i++) s = fmax(s, fabs(r[i]));
   return s;
-}
-
-/* Solve A s = b for symmetric positive definite A (n x n, Cholesky in place). 0 or -1. */
-static int cholesky_solve(double A[][HQ_TRIM_MAX_UNKNOWNS], int n, double *b)
-{
-  for (int j = 0; j < n; j++) {
-    double s = A[j][j];
-    for (int k = 0; k < j; k++) s -= A[j][k] * A[j][k];
-    if (!(s > 0)) return -1;
-    A[j][j] = sqrt(s);
-    for (int i = j + 1; i < n; i++) {
-      double t = A[i][j];
-      for (int k = 0; k < j; k++) t -= A[i][k] * A[j][k];
-      A[i][j] = t / A[j][j];
-    }
-  }
-  for (int i = 0; i < n; i++) {
-    double t = b[i];
-    for (int k = 0; k < i; k++) t -= A[i][k] * b[k];
-    b[i] = t / A[i][i];
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double t = b[i];
-    for (int k = i + 1; k < n; k++) t -= A[k][i] * b[k];
-    b[i] = t / A[i][i];
-  }
-  return 0;
 }
 
 static void jacobian(hq_trim_problem *p)
@@ -125,10 +97,15 @@ static int lm_solve(hq_trim_problem *p)
         p->A[j][j] = freev[j] ? p->A[j][j] + lambda * dg[j] : 1.0;
         p->step[j] = freev[j] ? -p->g[j] : 0.0;
       }
-      if (cholesky_solve(p->A, n, p->step)) { lambda *= nu; nu *= 2; continue; }
+      /* A is a fixed-size square array: rows of HQ_TRIM_MAX_UNKNOWNS doubles */
+      if (hq_dense_cholesky_solve(&p->A[0][0], n, HQ_TRIM_MAX_UNKNOWNS, p->step)) {
+        lambda *= nu;
+        nu *= 2;
+        continue;
+      }
       double smax = 0;
       for (int j = 0; j < n; j++) {
-        p->zt[j] = clampd(p->z[j] + p->step[j], p->lo[j], p->hi[j]);
+        p->zt[j] = hq_clamp(p->z[j] + p->step[j], p->lo[j], p->hi[j]);
         p->step[j] = p->zt[j] - p->z[j];
         smax = fmax(smax, fabs(p->step[j]) / fmax(1.0, fabs(p->z[j])));
       }
@@ -280,10 +257,10 @@ static hq_status solve_once(hq_trim_problem *p, const hq_trim_result *start, hq_
   memset(res, 0, sizeof *res);
   p->nevals = 0;
   if (start && start->nunknowns == p->n) {
-    for (int j = 0; j < p->n; j++) p->z[j] = clampd(start->unknown[j].value, p->lo[j], p->hi[j]);
+    for (int j = 0; j < p->n; j++) p->z[j] = hq_clamp(start->unknown[j].value, p->lo[j], p->hi[j]);
   } else {
     hq_trim_guess(p, p->z);
-    for (int j = 0; j < p->n; j++) p->z[j] = clampd(p->z[j], p->lo[j], p->hi[j]);
+    for (int j = 0; j < p->n; j++) p->z[j] = hq_clamp(p->z[j], p->lo[j], p->hi[j]);
   }
   const hq_trim_target *t = &p->t;
   char cond[200];
