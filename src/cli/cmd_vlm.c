@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "hqkit/apparent_mass_key.h"
 #include "hqkit/vlm.h"
+#include "hqkit/util.h"
 #include "hqkit/vlm_tables.h"
 
 #ifndef M_PI
@@ -216,15 +217,6 @@ static int parse_ref(const char *text, double ref[3])
   return *p ? -1 : 0;
 }
 
-static const char *base_name(const char *path)
-{
-  size_t n = strlen(path);
-  while (n > 1 && path[n - 1] == '/') n--;
-  const char *p = path + n;
-  while (p > path && p[-1] != '/') p--;
-  return p;
-}
-
 /* "a,b,c" -> numbers; returns the count or -1 on a malformed list */
 static int parse_list(const char *text, double *out, int max)
 {
@@ -344,8 +336,8 @@ static int run_tables(const char *path, const tables_opts *t)
   /* recorded in the files: base names only, so the bytes do not depend on where it ran */
   char command[1024];
   snprintf(command, sizeof command, "hqkit vlm %s --tables %s --alpha-range %s --mach %s%s%s%s%s%s%s%s%s%s%s",
-           base_name(path), base_name(t->dir), t->alpha_text, t->mach_text, t->split_text ? " --per-side " : "",
-           t->split_text ? t->split_text : "", t->prefix ? " --prefix " : "", t->prefix ? t->prefix : "",
+           hq_path_base_name(path), hq_path_base_name(t->dir), t->alpha_text, t->mach_text,
+           t->split_text ? " --per-side " : "", t->split_text ? t->split_text : "", t->prefix ? " --prefix " : "", t->prefix ? t->prefix : "",
            t->ref_text ? " --ref " : "", t->ref_text ? t->ref_text : "", t->length_unit ? " --length-unit " : "",
            t->length_unit ? t->length_unit : "", t->second_order ? " --second-order" : "",
            t->avl_ctrl ? " --avl-control-derivatives" : "");
@@ -354,7 +346,7 @@ static int run_tables(const char *path, const tables_opts *t)
   hq_avl *g = NULL;
   hq_vlm_tables *tab = NULL;
   int rc = 0;
-  hq_vlm_tables_write_opts w = {.prefix = t->prefix, .command = command, .source = base_name(path)};
+  hq_vlm_tables_write_opts w = {.prefix = t->prefix, .command = command, .source = hq_path_base_name(path)};
   w.length_unit = t->length_unit;
   hq_vlm_options lo;
   hq_vlm_options_default(&lo);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "hqkit/statespace.h"
+#include "hqkit/util.h"
 
 static const char *kind_name(hq_ss_kind k) {
   return k == HQ_SS_STATE ? "state" : k == HQ_SS_INPUT ? "input" : "output";
@@ -30,9 +31,6 @@ void hq_statespace_free(hq_statespace *ss) {
   free(ss);
 }
 
-/* calloc(0) may return NULL; ask for at least one element so NULL means out of memory */
-static void *zalloc(size_t count, size_t size) { return calloc(count ? count : 1, size); }
-
 hq_statespace *hq_statespace_alloc(size_t n, size_t m, size_t p) {
   if (n == 0 || n > 100000 || m > 100000 || p > 100000) return NULL;
   hq_statespace *ss = calloc(1, sizeof *ss);
@@ -40,13 +38,13 @@ hq_statespace *hq_statespace_alloc(size_t n, size_t m, size_t p) {
   ss->n = n;
   ss->m = m;
   ss->p = p;
-  ss->A = zalloc(n * n, sizeof(double));
-  ss->B = zalloc(n * m, sizeof(double));
-  ss->C = zalloc(p * n, sizeof(double));
-  ss->D = zalloc(p * m, sizeof(double));
-  ss->x = zalloc(n, sizeof(hq_ss_signal));
-  ss->u = zalloc(m, sizeof(hq_ss_signal));
-  ss->y = zalloc(p, sizeof(hq_ss_signal));
+  ss->A = hq_zalloc(n * n, sizeof(double));
+  ss->B = hq_zalloc(n * m, sizeof(double));
+  ss->C = hq_zalloc(p * n, sizeof(double));
+  ss->D = hq_zalloc(p * m, sizeof(double));
+  ss->x = hq_zalloc(n, sizeof(hq_ss_signal));
+  ss->u = hq_zalloc(m, sizeof(hq_ss_signal));
+  ss->y = hq_zalloc(p, sizeof(hq_ss_signal));
   if (!ss->A || !ss->B || !ss->C || !ss->D || !ss->x || !ss->u || !ss->y) {
     hq_statespace_free(ss);
     return NULL;
@@ -187,8 +185,8 @@ hq_status hq_statespace_select(const hq_statespace *ss, const char *const *state
   *out = NULL;
   if ((states && ns > ss->n) || (inputs && ni > ss->m) || (outputs && no > ss->p))
     return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "select: more names than signals");
-  size_t *xi = zalloc(ss->n, sizeof *xi), *ui = zalloc(ss->m, sizeof *ui),
-         *yi = zalloc(ss->p, sizeof *yi);
+  size_t *xi = hq_zalloc(ss->n, sizeof *xi), *ui = hq_zalloc(ss->m, sizeof *ui),
+         *yi = hq_zalloc(ss->p, sizeof *yi);
   hq_status st;
   size_t nx = 0, nu = 0, ny = 0;
   if (!xi || !ui || !yi) st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "select: out of memory");
@@ -269,9 +267,9 @@ hq_status hq_statespace_partition(const hq_statespace *ss, hq_ss_axis axis, hq_s
                                   hq_diag *d) {
   if (!ss || !out) return hq_diag_set(d, HQ_EINTERNAL, NULL, 0, 0, "partition: NULL argument");
   *out = NULL;
-  size_t *xi = zalloc(ss->n, sizeof *xi), *ui = zalloc(ss->m, sizeof *ui),
-         *yi = zalloc(ss->p, sizeof *yi);
-  char *keep_x = zalloc(ss->n, 1), *keep_u = zalloc(ss->m, 1);
+  size_t *xi = hq_zalloc(ss->n, sizeof *xi), *ui = hq_zalloc(ss->m, sizeof *ui),
+         *yi = hq_zalloc(ss->p, sizeof *yi);
+  char *keep_x = hq_zalloc(ss->n, 1), *keep_u = hq_zalloc(ss->m, 1);
   hq_status st = HQ_OK;
   size_t nx = 0, nu = 0, ny = 0, ncore = 0;
   if (!xi || !ui || !yi || !keep_x || !keep_u) {

@@ -9,6 +9,7 @@
 
 #include "hqkit/atomic_file.h"
 #include "hqkit/apparent_mass_key.h"
+#include "hqkit/util.h"
 #include "hqkit/vlm_tables.h"
 
 static const char *const coef_names[HQ_VLMT_NCOEF] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
@@ -432,15 +433,6 @@ static const char *var_meaning(const hq_vlm_tables *t, int var)
   }
 }
 
-static const char *base_name(const char *path)
-{
-  size_t n = strlen(path);
-  while (n > 1 && path[n - 1] == '/') n--;
-  const char *p = path + n;
-  while (p > path && p[-1] != '/') p--;
-  return p;
-}
-
 static hq_status write_csv(const hq_vlm_tables *t, const char *dir, int var, int coef,
                            const hq_vlm_tables_write_opts *w, hq_diag *d)
 {
@@ -503,7 +495,7 @@ static hq_status write_yaml(const hq_vlm_tables *t, const char *dir, const hq_vl
   if ((size_t)snprintf(path, sizeof path, "%s/tables.yaml", dir) >= sizeof path)
     return hq_diag_set(d, HQ_EIO, dir, 0, 0, "output path too long");
   const char *prefix = w && w->prefix ? w->prefix : "vlm_";
-  const char *sub = base_name(dir);
+  const char *sub = hq_path_base_name(dir);
   hq_atomic_file a;
   hq_status s = hq_atomic_open(&a, path, d);
   if (s) return s;
