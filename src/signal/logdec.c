@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hqkit/util.h"
 #include "signal/logdec_ws.h"
 
 /* Constants of the method (not from a standard: choices explained where used). */
@@ -99,38 +100,6 @@ static double median_inplace(double *v, size_t n) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* Solve the k x k system A z = b (row-major, k <= 5) by Gaussian elimination with partial
- * pivoting; 0 if singular. */
-static int solve_small(double *A, double *bv, int k) {
-  for (int c = 0; c < k; c++) {
-    int piv = c;
-    for (int r = c + 1; r < k; r++)
-      if (fabs(A[r * k + c]) > fabs(A[piv * k + c])) piv = r;
-    if (!(fabs(A[piv * k + c]) > 1e-300)) return 0;
-    if (piv != c) {
-      for (int j = 0; j < k; j++) {
-        double tmp = A[c * k + j];
-        A[c * k + j] = A[piv * k + j];
-        A[piv * k + j] = tmp;
-      }
-      double tmp = bv[c];
-      bv[c] = bv[piv];
-      bv[piv] = tmp;
-    }
-    for (int r = c + 1; r < k; r++) {
-      double f = A[r * k + c] / A[c * k + c];
-      for (int j = c; j < k; j++) A[r * k + j] -= f * A[c * k + j];
-      bv[r] -= f * bv[c];
-    }
-  }
-  for (int c = k - 1; c >= 0; c--) {
-    double sum = bv[c];
-    for (int j = c + 1; j < k; j++) sum -= A[c * k + j] * bv[j];
-    bv[c] = sum / A[c * k + c];
-  }
-  return 1;
-}
-
 /* Least-squares polynomial of degree deg (2 or 4) through x - slope (t - tc) on samples [lo, hi],
  * in u = t - tc: c[0] + c[1] u + ... ; 0 if singular. A quartic follows the damped cosine
  * around a turning point closely (a parabola over +-T/8 is biased in time and height). */
@@ -152,7 +121,7 @@ static int fit_poly(const double *t, const double *x, size_t lo, size_t hi, doub
   }
   for (int r = 0; r < np; r++)
     for (int q = 0; q < np; q++) A[r * np + q] = S[r + q];
-  if (!solve_small(A, R, np)) return 0;
+  if (hq_dense_lu_solve(A, np, R)) return 0;
   double sc = 1;
   for (int k = 0; k < 5; k++) {
     c[k] = k < np ? R[k] / sc : 0;
@@ -293,7 +262,7 @@ static void regress_means(hq_logdec_workspace *w, int n, const double *tk, const
       }
     }
     hq_logdec_peak *pk = &w->peaks[k];
-    if (!solve_small(A, bv, np)) {
+    if (hq_dense_lu_solve(A, np, bv)) {
       pk->mean = ek[k];
       pk->amp = 0;
       slope[k] = 0;
