@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/core_internal.h"
 #include "hqkit/units.h"
 
 enum {
@@ -88,31 +89,10 @@ static void parse_expr(parser *p);
 static int ident_start(int c) { return isalpha((unsigned char)c) || c == '_'; }
 static int ident_char(int c) { return isalnum((unsigned char)c) || c == '_'; }
 
-/* Decimal number: digits [. digits] [e [+-] digits], or . digits. */
-static size_t scan_number(const char *s)
-{
-  size_t i = 0, digits = 0;
-  while (isdigit((unsigned char)s[i])) i++, digits++;
-  if (s[i] == '.') {
-    i++;
-    while (isdigit((unsigned char)s[i])) i++, digits++;
-  }
-  if (!digits) return 0;
-  if (s[i] == 'e' || s[i] == 'E') {
-    size_t j = i + 1;
-    if (s[j] == '+' || s[j] == '-') j++;
-    if (isdigit((unsigned char)s[j])) {
-      while (isdigit((unsigned char)s[j])) j++;
-      i = j;
-    }
-  }
-  return i;
-}
-
 static void parse_number(parser *p)
 {
   const char *start = p->s;
-  size_t len = scan_number(p->s);
+  size_t len = hq_core_scan_decimal(p->s, 0);
   char buf[64];
   if (len >= sizeof buf) {
     perr(p, start, "number too long");

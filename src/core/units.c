@@ -12,6 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/core_internal.h"
+
 /* Base definitions the derived factors are built from (NIST SP 811, App. B). */
 #define FT 0.3048                  /* foot, exact */
 #define IN 0.0254                  /* inch, exact */
@@ -273,11 +275,11 @@ hq_status hq_unit_parse(const char *text, hq_unit *unit, int *err_offset, char *
   return HQ_OK;
 }
 
-/* Length of a decimal number at s ([+-]digits[.digits][e[+-]digits]), 0 if none. */
-static size_t scan_number(const char *s)
+/* One number syntax for quantities and expressions (core_internal.h). */
+size_t hq_core_scan_decimal(const char *s, int with_sign)
 {
   size_t i = 0, digits = 0;
-  if (s[i] == '+' || s[i] == '-') i++;
+  if (with_sign && (s[i] == '+' || s[i] == '-')) i++;
   while (isdigit((unsigned char)s[i])) i++, digits++;
   if (s[i] == '.') {
     i++;
@@ -311,7 +313,7 @@ hq_status hq_quantity_parse(const char *text, hq_dim want, int want_check, doubl
   const char *s = text;
   while (*s == ' ' || *s == '\t') s++;
   int noff = (int)(s - text);
-  size_t nlen = scan_number(s);
+  size_t nlen = hq_core_scan_decimal(s, 1);
   if (nlen == 0) {
     if (starts_nan_inf(s)) return fail(err_offset, noff, err, errlen, "NaN and Inf are not allowed");
     if (!*s) return fail(err_offset, noff, err, errlen, "expected a number, got nothing");
