@@ -1,12 +1,74 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The figures of a study report (report_plots.c), used by report.c. */
+/* What the files of a study report share. report.c makes the figures and writes every file
+ * (hq_study_write_reports); each format has its own file: report_markdown.c, report_html.c
+ * (both built from the tables of report_tables.c), report_csv.c, report_json.c; the figures
+ * are drawn by report_plots.c. */
 #ifndef HQKIT_REPORT_INTERNAL_H
 #define HQKIT_REPORT_INTERNAL_H
 
+#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 
 #include "hqkit/study.h"
 
+/* degrees per radian: the report shows angles in deg */
+#define HQ_REPORT_DEG (180.0 / M_PI)
+
+/* A figure of the report: file name, caption, and the SVG made in memory. */
+typedef struct {
+  char file[64];
+  char caption[200];
+  char *svg;
+  size_t len;
+} hq_report_figure;
+
+#define HQ_REPORT_MAX_FIGURES (6 + HQ_ANALYSIS_MAX_LIST)
+typedef struct {
+  int n;
+  hq_report_figure fig[HQ_REPORT_MAX_FIGURES];
+} hq_report_figures;
+
+/* What a report file is written from: the study, and the figures already made (each also a
+ * file of its own; the Markdown links them, the HTML shows them inline). */
+typedef struct {
+  const hq_analysis *a;
+  const hq_study *s;
+  const hq_report_figures *figures;
+} hq_report;
+
+/* One row of a table: its cells as text, written by the Markdown or the HTML markup. */
+#define HQ_REPORT_NCELL 20
+#define HQ_REPORT_CELLW 640
+typedef struct {
+  int n;
+  char cell[HQ_REPORT_NCELL][HQ_REPORT_CELLW];
+} hq_report_row;
+
+/* The files (report_markdown.c, report_html.c, report_csv.c, report_json.c). */
+hq_status hq_report_write_markdown(FILE *f, const hq_report *rep);
+hq_status hq_report_write_html(FILE *f, const hq_report *rep);
+hq_status hq_report_write_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_stall_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_json(FILE *f, const hq_report *rep);
+
+/* The markup of a table row, heading and paragraph (report_markdown.c, report_html.c). */
+void hq_report_markdown_row(FILE *f, const hq_report_row *r, int header);
+void hq_report_markdown_heading(FILE *f, const char *text);
+void hq_report_markdown_paragraph(FILE *f, const char *text);
+void hq_report_html_row(FILE *f, const hq_report_row *r, int header);
+void hq_report_html_heading(FILE *f, const char *text);
+void hq_report_html_paragraph(FILE *f, const char *text);
+
+/* The body of the Markdown and HTML reports, in either markup (report_tables.c): the
+ * introduction, the HQ-Level table and its sources, then the tables present only when the
+ * analysis asks for them (conditions as published, published Levels, stall speeds). */
+void hq_report_write_sections(FILE *f, const hq_analysis *a, const hq_study *s, int html);
+
+/* Trimmed thrust of all engines, N (the model's thrust at the trimmed throttle and air data). */
+double hq_report_thrust(const hq_model *m, const hq_point_result *r);
+
+/* The figures (report_plots.c). */
 hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_study *s, hq_category cat, hq_diag *d);
 hq_status hq_report_root_map(FILE *f, const hq_analysis *a, const hq_study *s, hq_diag *d);
 hq_status hq_report_dutch_roll_histories(FILE *f, const hq_analysis *a, const hq_study *s, int condition, hq_diag *d);
