@@ -368,14 +368,10 @@ static void set_nan_result(hq_logdec_result *res) {
   res->fit_zeta_sd = res->fit_wn_sd = res->fit_rms = NAN;
 }
 
-hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x, size_t n,
-                        const hq_logdec_options *opt, hq_logdec_result *res, hq_diag *d) {
-  hq_logdec_options defo;
-  if (!opt) {
-    hq_logdec_options_default(&defo);
-    opt = &defo;
-  }
-  set_nan_result(res);
+/* The arguments and samples are usable: finite, time strictly increasing, a window that ends
+ * after it starts. */
+static hq_status check_input(const hq_logdec_workspace *w, const double *t, const double *x, size_t n,
+                             const hq_logdec_options *opt, hq_diag *d) {
   if (!w || !t || !x) return hq_diag_set(d, HQ_EINTERNAL, NULL, 0, 0, "logdec: NULL argument");
   if (n > w->nmax)
     return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "logdec: %zu samples, workspace holds %zu", n, w->nmax);
@@ -393,20 +389,13 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
                          "logdec: time is not strictly increasing at sample %zu (%g s after %g s)",
                          i + 1, t[i], t[i - 1]);
   }
-  size_t i0 = 0, i1;
-  while (i0 < n && t[i0] < opt->t_from) i0++;
-  i1 = i0;
-  while (i1 < n && t[i1] <= opt->t_to) i1++;
-  if (i1 == i0)
-    return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "logdec: no samples between %g s and %g s",
-                       opt->t_from, opt->t_to);
-  size_t m = i1 - i0;
-  i1--;
-  res->n_used = m;
-  res->verdict = HQ_LOGDEC_TOO_SHORT;
-  if (m < MIN_SAMPLES) return HQ_OK;
+  return HQ_OK;
+}
 
-  /* 1. noise */
+/* Step 1: the noise sigma of samples [i0, i1] (m of them) into res->noise, and the hysteresis
+ * of the extrema detector; 0 when the signal is constant (nothing oscillates). */
+static int noise_and_hysteresis(hq_logdec_workspace *w, const double *x, size_t i0, size_t i1, size_t m,
+                                hq_logdec_result *res, double *h) {
   for (size_t i = i0 + 1; i < i1; i++) w->buf[i - i0 - 1] = fabs(x[i + 1] - 2 * x[i] + x[i - 1]);
   double sig = 1.4826 * median_inplace(w->buf, m - 2) / sqrt(6.0);
   res->noise = sig;
@@ -415,50 +404,58 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
     xmin = fmin(xmin, x[i]);
     xmax = fmax(xmax, x[i]);
   }
-  res->verdict = HQ_LOGDEC_NOT_OSCILLATING;
-  if (!(xmax > xmin)) return HQ_OK;
-  double h = fmax(HYST_NOISE * sig, HYST_RANGE * (xmax - xmin));
+  if (!(xmax > xmin)) return 0;
+  *h = fmax(HYST_NOISE * sig, HYST_RANGE * (xmax - xmin));
+  return 1;
+}
 
-  /* 2-3. extrema and their sub-sample location */
+/* Steps 2-3: the extrema in w->ext, located between samples, alternating in sign; *half gets
+ * the median half period of the detected ones (NaN when none). Returns their number. */
+static int locate_extrema(hq_logdec_workspace *w, const double *t, const double *x, size_t i0, size_t i1,
+                          double h, double *half) {
   int ne = detect(w, x, i0, i1, h);
-  double half = NAN;
+  *half = NAN;
   if (ne >= 2) {
     int k = 0;
     for (int j = 0; j + 1 < ne; j++) w->buf[k++] = t[w->ext[j + 1].idx] - t[w->ext[j].idx];
-    half = median_inplace(w->buf, (size_t)k);
+    *half = median_inplace(w->buf, (size_t)k);
   } else if (ne == 1) {
-    half = t[w->ext[0].idx] - t[i0];
+    *half = t[w->ext[0].idx] - t[i0];
   }
-  {
-    int k = 0;
-    for (int j = 0; j < ne; j++)
-      if (refine(t, x, i0, i1, PEAK_HW * half, 0.0, &w->ext[j])) w->ext[k++] = w->ext[j];
-    ne = k;
-    /* a rejected edge extremum leaves two of a sign in a row: keep the alternating run */
-    for (int j = 0; j + 1 < ne; j++)
-      if (w->ext[j].sign == w->ext[j + 1].sign) {
-        ne = j + 1;
-        break;
-      }
-  }
-
-  /* the run of regular spacing from the start */
-  if (ne >= 3) {
-    int k = 0, nref = ne - 1 < 5 ? ne - 1 : 5;
-    for (int j = 0; j < nref; j++) w->buf[k++] = w->ext[j + 1].tx - w->ext[j].tx;
-    double sref = median_inplace(w->buf, (size_t)k);
-    for (int j = 0; j + 1 < ne; j++) {
-      double s = w->ext[j + 1].tx - w->ext[j].tx;
-      if (fabs(s - sref) > SPACING_TOL * sref) {
-        ne = j + 1;
-        break;
-      }
+  int k = 0;
+  for (int j = 0; j < ne; j++)
+    if (refine(t, x, i0, i1, PEAK_HW * *half, 0.0, &w->ext[j])) w->ext[k++] = w->ext[j];
+  ne = k;
+  /* a rejected edge extremum leaves two of a sign in a row: keep the alternating run */
+  for (int j = 0; j + 1 < ne; j++)
+    if (w->ext[j].sign == w->ext[j + 1].sign) {
+      ne = j + 1;
+      break;
     }
-  }
+  return ne;
+}
 
-  /* 4. local means; keep the run of usable amplitudes around the largest, re-analyse */
+/* The run of extrema of regular spacing from the start (spacing within SPACING_TOL of the
+ * median of the first ones). Returns its length. */
+static int regular_run(hq_logdec_workspace *w, int ne) {
+  if (ne < 3) return ne;
+  int k = 0, nref = ne - 1 < 5 ? ne - 1 : 5;
+  for (int j = 0; j < nref; j++) w->buf[k++] = w->ext[j + 1].tx - w->ext[j].tx;
+  double sref = median_inplace(w->buf, (size_t)k);
+  for (int j = 0; j + 1 < ne; j++) {
+    double s = w->ext[j + 1].tx - w->ext[j].tx;
+    if (fabs(s - sref) > SPACING_TOL * sref) return j + 1;
+  }
+  return ne;
+}
+
+/* Step 4: local means and amplitudes (w->peaks); keep the run of usable amplitudes (above
+ * the option's fraction of the largest and the noise, of the expected sign) around the
+ * largest, and analyse that run again. Returns its length. */
+static int usable_amplitudes(hq_logdec_workspace *w, int ne, const double *t, const double *x, size_t i0,
+                             size_t i1, double hw, const hq_logdec_options *opt, double sig) {
   for (int iter = 0; iter < 4 && ne >= 3; iter++) {
-    analyse_extrema(w, ne, t, x, i0, i1, PEAK_HW * half);
+    analyse_extrema(w, ne, t, x, i0, i1, hw);
     double amax = 0;
     int kmax = 0;
     for (int k = 0; k < ne; k++)
@@ -473,33 +470,29 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
     if (a == 0 && b == ne - 1) break;
     if (a > 0) memmove(w->ext, w->ext + a, (size_t)(b - a + 1) * sizeof *w->ext);
     ne = b - a + 1;
-    if (ne >= 3 && iter == 3) analyse_extrema(w, ne, t, x, i0, i1, PEAK_HW * half);
+    if (ne >= 3 && iter == 3) analyse_extrema(w, ne, t, x, i0, i1, hw);
   }
-  if (ne < 3) {
-    /* the record ends within a half period of the last turning point: cut while oscillating */
-    if (ne >= 1 && isfinite(half) && t[i1] - w->ext[ne - 1].tx < 1.5 * half)
-      res->verdict = HQ_LOGDEC_TOO_SHORT;
-    return HQ_OK;
-  }
-  res->peaks = w->peaks;
-  res->npeaks = ne;
+  return ne;
+}
 
-  /* 5. decrement on same-sign extrema */
+/* Step 5: the decrement on same-sign extrema (positive peaks when there are two), the damped
+ * period, zeta and wn. */
+static void decrement(const hq_logdec_peak *pk, int ne, hq_logdec_result *res) {
   int npos = 0;
   for (int k = 0; k < ne; k++)
-    if (w->peaks[k].amp > 0) npos++;
+    if (pk[k].amp > 0) npos++;
   int sgn = npos >= 2 ? 1 : -1;
   double sl = 0, tfirst = NAN, tlast = NAN;
   int nr = 0, kprev = -1;
   for (int k = 0; k < ne; k++) {
-    if (w->peaks[k].amp * sgn <= 0) continue;
+    if (pk[k].amp * sgn <= 0) continue;
     if (kprev >= 0) {
-      sl += log(w->peaks[kprev].amp / w->peaks[k].amp);
+      sl += log(pk[kprev].amp / pk[k].amp);
       nr++;
     } else {
-      tfirst = w->peaks[k].t;
+      tfirst = pk[k].t;
     }
-    tlast = w->peaks[k].t;
+    tlast = pk[k].t;
     kprev = k;
   }
   res->sign_used = sgn;
@@ -509,25 +502,31 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
   res->delta = sl / nr;
   res->zeta = res->delta / sqrt(4 * HQ_PI * HQ_PI + res->delta * res->delta);
   res->wn = res->wd / sqrt(1 - res->zeta * res->zeta);
-  /* first and last full cycle on their own, from peak-to-peak values (no model of the mean,
-   * which assumes one ratio throughout): d = ln(|x_k+1 - x_k| / |x_k+3 - x_k+2|); the noise can
-   * make about sqrt(2) noise / |peak-to-peak| of each logarithm */
-  if (ne >= 6) {
-    double lr[2], u[2];
-    for (int e = 0; e < 2; e++) {
-      int k = e ? ne - 4 : 0;
-      double p0 = fabs(w->peaks[k + 1].x - w->peaks[k].x), p2 = fabs(w->peaks[k + 3].x - w->peaks[k + 2].x);
-      lr[e] = log(p0 / p2);
-      u[e] = res->noise * 1.41421356237 * sqrt(1.0 / (p0 * p0) + 1.0 / (p2 * p2));
-    }
-    res->zeta_first = lr[0] / sqrt(4 * HQ_PI * HQ_PI + lr[0] * lr[0]);
-    res->zeta_last = lr[1] / sqrt(4 * HQ_PI * HQ_PI + lr[1] * lr[1]);
-    /* both beyond the noise and beyond zeta 0.005 (a damping that small is neutral for
-     * handling-quality purposes: the Level boundaries are 0.02 and up) */
-    const double floor_d = 2 * HQ_PI * 0.005;
-    res->amplitude_dependent = lr[0] * lr[1] < 0 && fabs(lr[0]) > fmax(3 * u[0], floor_d) &&
-                               fabs(lr[1]) > fmax(3 * u[1], floor_d);
+}
+
+/* First and last full cycle on their own, from peak-to-peak values (no model of the mean,
+ * which assumes one ratio throughout): d = ln(|x_k+1 - x_k| / |x_k+3 - x_k+2|); the noise can
+ * make about sqrt(2) noise / |peak-to-peak| of each logarithm. Needs six extrema. */
+static void first_and_last_cycle(const hq_logdec_peak *pk, int ne, hq_logdec_result *res) {
+  if (ne < 6) return;
+  double lr[2], u[2];
+  for (int e = 0; e < 2; e++) {
+    int k = e ? ne - 4 : 0;
+    double p0 = fabs(pk[k + 1].x - pk[k].x), p2 = fabs(pk[k + 3].x - pk[k + 2].x);
+    lr[e] = log(p0 / p2);
+    u[e] = res->noise * 1.41421356237 * sqrt(1.0 / (p0 * p0) + 1.0 / (p2 * p2));
   }
+  res->zeta_first = lr[0] / sqrt(4 * HQ_PI * HQ_PI + lr[0] * lr[0]);
+  res->zeta_last = lr[1] / sqrt(4 * HQ_PI * HQ_PI + lr[1] * lr[1]);
+  /* both beyond the noise and beyond zeta 0.005 (a damping that small is neutral for
+   * handling-quality purposes: the Level boundaries are 0.02 and up) */
+  const double floor_d = 2 * HQ_PI * 0.005;
+  res->amplitude_dependent = lr[0] * lr[1] < 0 && fabs(lr[0]) > fmax(3 * u[0], floor_d) &&
+                             fabs(lr[1]) > fmax(3 * u[1], floor_d);
+}
+
+/* The verdict from the sign of the decrement, with the time to double or to half. */
+static void verdict_and_times(hq_logdec_result *res) {
   double szw = res->zeta * res->wn;
   if (res->delta < 0) {
     res->verdict = HQ_LOGDEC_DIVERGENT;
@@ -536,12 +535,14 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
     res->verdict = HQ_LOGDEC_OK;
     if (szw > 0) res->t_half = LN2 / szw;
   }
+}
 
-  /* 6. transient peak ratio: successive peak-to-peak values (offset cancels) */
+/* Step 6: transient peak ratio, from successive peak-to-peak values (the offset cancels). */
+static void transient_peak_ratio(const hq_logdec_peak *pk, int ne, hq_logdec_result *res) {
   double tl = 0;
   int nt = 0;
   for (int k = 0; k + 2 < ne; k++) {
-    double p1 = w->peaks[k + 1].x - w->peaks[k].x, p2 = w->peaks[k + 2].x - w->peaks[k + 1].x;
+    double p1 = pk[k + 1].x - pk[k].x, p2 = pk[k + 2].x - pk[k + 1].x;
     double q = -p2 / p1;
     if (q > 0 && isfinite(q)) {
       tl += log(q);
@@ -553,31 +554,79 @@ hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x
     res->tpr = exp(lt);
     res->zeta_tpr = -lt / sqrt(HQ_PI * HQ_PI + lt * lt);
   }
+}
 
-  /* 7. least-squares damped sinusoid from a quarter period before the first extremum to a
-   *    half period after the last (the part where the oscillation stands out of the noise) */
-  if (opt->fit) {
-    double ta = fmax(t[i0], w->peaks[0].t - 0.25 * res->period);
-    double tb = fmin(t[i1], w->peaks[ne - 1].t + 0.5 * res->period);
-    if (res->verdict == HQ_LOGDEC_DIVERGENT) tb = t[i1];
-    size_t fa = i0, fb = i1;
-    while (fa < i1 && t[fa] < ta) fa++;
-    while (fb > fa && t[fb] > tb) fb--;
-    size_t fm = fb - fa + 1;
-    /* take out the curving part of the drift found by the peak analysis: the fit's own mean
-     * is a straight line */
-    double st = 0, sm = 0, stt = 0, stm = 0;
-    for (int k = 0; k < ne; k++) {
-      st += w->peaks[k].t;
-      sm += w->peaks[k].mean;
-      stt += w->peaks[k].t * w->peaks[k].t;
-      stm += w->peaks[k].t * w->peaks[k].mean;
-    }
-    double den = ne * stt - st * st;
-    double ld = ne >= 4 && den > 0 ? (ne * stm - st * sm) / den : 0, lc = (sm - ld * st) / ne;
-    for (size_t i = 0; i < fm; i++)
-      w->buf[i] = x[fa + i] - (ne >= 4 ? mean_wiggle(w->peaks, ne, lc, ld, t[fa + i]) : 0.0);
-    if (fm > 3 * HQ_DSFIT_NPAR) hq_logdec_fit_(w, t + fa, w->buf, 0, fm, opt->fit_maxiter, res);
+/* Step 7: least-squares damped sinusoid from a quarter period before the first extremum to a
+ * half period after the last (the part where the oscillation stands out of the noise). */
+static void fit_sinusoid(hq_logdec_workspace *w, const double *t, const double *x, size_t i0, size_t i1, int ne,
+                         const hq_logdec_options *opt, hq_logdec_result *res) {
+  double ta = fmax(t[i0], w->peaks[0].t - 0.25 * res->period);
+  double tb = fmin(t[i1], w->peaks[ne - 1].t + 0.5 * res->period);
+  if (res->verdict == HQ_LOGDEC_DIVERGENT) tb = t[i1];
+  size_t fa = i0, fb = i1;
+  while (fa < i1 && t[fa] < ta) fa++;
+  while (fb > fa && t[fb] > tb) fb--;
+  size_t fm = fb - fa + 1;
+  /* take out the curving part of the drift found by the peak analysis: the fit's own mean
+   * is a straight line */
+  double st = 0, sm = 0, stt = 0, stm = 0;
+  for (int k = 0; k < ne; k++) {
+    st += w->peaks[k].t;
+    sm += w->peaks[k].mean;
+    stt += w->peaks[k].t * w->peaks[k].t;
+    stm += w->peaks[k].t * w->peaks[k].mean;
   }
+  double den = ne * stt - st * st;
+  double ld = ne >= 4 && den > 0 ? (ne * stm - st * sm) / den : 0, lc = (sm - ld * st) / ne;
+  for (size_t i = 0; i < fm; i++)
+    w->buf[i] = x[fa + i] - (ne >= 4 ? mean_wiggle(w->peaks, ne, lc, ld, t[fa + i]) : 0.0);
+  if (fm > 3 * HQ_DSFIT_NPAR) hq_logdec_fit_(w, t + fa, w->buf, 0, fm, opt->fit_maxiter, res);
+}
+
+hq_status hq_logdec_run(hq_logdec_workspace *w, const double *t, const double *x, size_t n,
+                        const hq_logdec_options *opt, hq_logdec_result *res, hq_diag *d) {
+  hq_logdec_options defo;
+  if (!opt) {
+    hq_logdec_options_default(&defo);
+    opt = &defo;
+  }
+  set_nan_result(res);
+  hq_status st = check_input(w, t, x, n, opt, d);
+  if (st) return st;
+  size_t i0 = 0, i1;
+  while (i0 < n && t[i0] < opt->t_from) i0++;
+  i1 = i0;
+  while (i1 < n && t[i1] <= opt->t_to) i1++;
+  if (i1 == i0)
+    return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "logdec: no samples between %g s and %g s",
+                       opt->t_from, opt->t_to);
+  size_t m = i1 - i0;
+  i1--;
+  res->n_used = m;
+  res->verdict = HQ_LOGDEC_TOO_SHORT;
+  if (m < MIN_SAMPLES) return HQ_OK;
+
+  double h;
+  int oscillates = noise_and_hysteresis(w, x, i0, i1, m, res, &h);
+  res->verdict = HQ_LOGDEC_NOT_OSCILLATING;
+  if (!oscillates) return HQ_OK;
+  double half;
+  int ne = locate_extrema(w, t, x, i0, i1, h, &half);
+  ne = regular_run(w, ne);
+  ne = usable_amplitudes(w, ne, t, x, i0, i1, PEAK_HW * half, opt, res->noise);
+  if (ne < 3) {
+    /* the record ends within a half period of the last turning point: cut while oscillating */
+    if (ne >= 1 && isfinite(half) && t[i1] - w->ext[ne - 1].tx < 1.5 * half)
+      res->verdict = HQ_LOGDEC_TOO_SHORT;
+    return HQ_OK;
+  }
+  res->peaks = w->peaks;
+  res->npeaks = ne;
+
+  decrement(w->peaks, ne, res);
+  first_and_last_cycle(w->peaks, ne, res);
+  verdict_and_times(res);
+  transient_peak_ratio(w->peaks, ne, res);
+  if (opt->fit) fit_sinusoid(w, t, x, i0, i1, ne, opt, res);
   return HQ_OK;
 }
