@@ -358,37 +358,47 @@ static void line_svg(FILE *f, const frame *fr, const item *it) {
   if (open) fputs("\"/>\n", f);
 }
 
-hq_status hq_plot_write(const hq_plot *p, FILE *f, hq_diag *d) {
-  frame fr;
-  if (p->nitems == 0 && p->nnotes == 0) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: nothing to draw");
-  if (!axis_range(p, 0, p->xlo, p->xhi, &fr.xlo, &fr.xhi) || !axis_range(p, 1, p->ylo, p->yhi, &fr.ylo, &fr.yhi))
-    return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: empty or invalid axis range");
-  /* legend width from the longest label (about 7 px per character at 12 px) */
+/* Number of labelled items, and the legend's width for the longest label (about 7 px per
+ * character at 12 px); 0 without labels. */
+static double legend_width(const hq_plot *p, int *nleg) {
   size_t maxlab = 0;
-  int nleg = 0;
+  *nleg = 0;
   for (int i = 0; i < p->nitems; i++)
     if (p->items[i].label) {
       size_t l = strlen(p->items[i].label);
       if (l > maxlab) maxlab = l;
-      nleg++;
+      (*nleg)++;
     }
-  double legw = nleg ? 44 + 7.0 * (double)maxlab : 0;
-  fr.x0 = 72;
-  fr.y0 = p->title ? 36 : 16;
-  fr.pw = p->w - fr.x0 - 20 - legw;
-  fr.ph = p->h - fr.y0 - 54;
-  if (fr.pw < 40 || fr.ph < 40) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: too small for its legend");
-  fr.flip = p->yflip;
-  if (p->equal) { /* one data unit is as many pixels on both axes: widen the shorter range about its centre */
-    double u = fmax((fr.xhi - fr.xlo) / fr.pw, (fr.yhi - fr.ylo) / fr.ph), c;
-    c = 0.5 * (fr.xlo + fr.xhi);
-    fr.xlo = c - 0.5 * u * fr.pw;
-    fr.xhi = c + 0.5 * u * fr.pw;
-    c = 0.5 * (fr.ylo + fr.yhi);
-    fr.ylo = c - 0.5 * u * fr.ph;
-    fr.yhi = c + 0.5 * u * fr.ph;
-  }
+  return *nleg ? 44 + 7.0 * (double)maxlab : 0;
+}
 
+/* The plot area in pixels and the data range it shows (axis ranges, room for title, tick
+ * labels and legend, equal scale when asked). */
+static hq_status layout(const hq_plot *p, frame *fr, int *nleg, hq_diag *d) {
+  if (p->nitems == 0 && p->nnotes == 0) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: nothing to draw");
+  if (!axis_range(p, 0, p->xlo, p->xhi, &fr->xlo, &fr->xhi) || !axis_range(p, 1, p->ylo, p->yhi, &fr->ylo, &fr->yhi))
+    return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: empty or invalid axis range");
+  double legw = legend_width(p, nleg);
+  fr->x0 = 72;
+  fr->y0 = p->title ? 36 : 16;
+  fr->pw = p->w - fr->x0 - 20 - legw;
+  fr->ph = p->h - fr->y0 - 54;
+  if (fr->pw < 40 || fr->ph < 40) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plot: too small for its legend");
+  fr->flip = p->yflip;
+  if (p->equal) { /* one data unit is as many pixels on both axes: widen the shorter range about its centre */
+    double u = fmax((fr->xhi - fr->xlo) / fr->pw, (fr->yhi - fr->ylo) / fr->ph), c;
+    c = 0.5 * (fr->xlo + fr->xhi);
+    fr->xlo = c - 0.5 * u * fr->pw;
+    fr->xhi = c + 0.5 * u * fr->pw;
+    c = 0.5 * (fr->ylo + fr->yhi);
+    fr->ylo = c - 0.5 * u * fr->ph;
+    fr->yhi = c + 0.5 * u * fr->ph;
+  }
+  return HQ_OK;
+}
+
+/* The document's head: XML declaration, svg element, title, background, the plot area's clip. */
+static void write_head(FILE *f, const hq_plot *p, const frame *fr) {
   fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
   fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
              "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n", p->w, p->h, p->w, p->h);
@@ -399,120 +409,144 @@ hq_status hq_plot_write(const hq_plot *p, FILE *f, hq_diag *d) {
   }
   fprintf(f, "<rect x=\"0\" y=\"0\" width=\"%d\" height=\"%d\" fill=\"#ffffff\"/>\n", p->w, p->h);
   fprintf(f, "<defs><clipPath id=\"%s-clip\"><rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\"/>"
-             "</clipPath></defs>\n", p->id, fr.x0, fr.y0, fr.pw, fr.ph);
+             "</clipPath></defs>\n", p->id, fr->x0, fr->y0, fr->pw, fr->ph);
+}
 
-  /* grid, ticks and tick labels */
+/* Grid lines, then the tick labels of both axes. */
+static void write_grid(FILE *f, const frame *fr) {
   char buf[64];
   double first, step;
-  int nt = hq_plot_nice_ticks(fr.xlo, fr.xhi, 6, &first, &step);
+  int nt = hq_plot_nice_ticks(fr->xlo, fr->xhi, 6, &first, &step);
   fputs("<g stroke=\"#d9d9d9\" stroke-width=\"0.8\">\n", f);
   for (int i = 0; i < nt; i++) {
-    double v = first + i * step, X = px(&fr, v);
-    fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n", X, fr.y0, X, fr.y0 + fr.ph);
+    double v = first + i * step, X = px(fr, v);
+    fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n", X, fr->y0, X, fr->y0 + fr->ph);
   }
   int ntx = nt;
   double fx = first, sx = step;
-  nt = hq_plot_nice_ticks(fr.ylo, fr.yhi, 6, &first, &step);
+  nt = hq_plot_nice_ticks(fr->ylo, fr->yhi, 6, &first, &step);
   for (int i = 0; i < nt; i++) {
-    double v = first + i * step, Y = py(&fr, v);
-    fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n", fr.x0, Y, fr.x0 + fr.pw, Y);
+    double v = first + i * step, Y = py(fr, v);
+    fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n", fr->x0, Y, fr->x0 + fr->pw, Y);
   }
   fputs("</g>\n<g fill=\"#000000\">\n", f);
   for (int i = 0; i < ntx; i++) {
     double v = fx + i * sx;
     tick_label(buf, sizeof buf, v, sx);
-    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%s</text>\n", px(&fr, v), fr.y0 + fr.ph + 16, buf);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%s</text>\n", px(fr, v), fr->y0 + fr->ph + 16, buf);
   }
   for (int i = 0; i < nt; i++) {
     double v = first + i * step;
     tick_label(buf, sizeof buf, v, step);
-    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%s</text>\n", fr.x0 - 6, py(&fr, v) + 4, buf);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%s</text>\n", fr->x0 - 6, py(fr, v) + 4, buf);
   }
   fputs("</g>\n", f);
+}
 
-  /* data, clipped to the plot area: regions under lines under markers */
+/* The data, clipped to the plot area: regions under the zero axes under lines under markers. */
+static void write_data(FILE *f, const hq_plot *p, const frame *fr) {
   fprintf(f, "<g clip-path=\"url(#%s-clip)\">\n", p->id);
   for (int i = 0; i < p->nitems; i++) {
     const item *it = &p->items[i];
     if (it->kind != K_REGION) continue;
     fprintf(f, "<path d=\"");
-    for (int k = 0; k < it->n; k++) fprintf(f, "%c%.2f,%.2f", k ? 'L' : 'M', px(&fr, it->x[k]), py(&fr, it->y[k]));
+    for (int k = 0; k < it->n; k++) fprintf(f, "%c%.2f,%.2f", k ? 'L' : 'M', px(fr, it->x[k]), py(fr, it->y[k]));
     fprintf(f, "Z\" fill=\"%s\" fill-opacity=\"%.3g\" stroke=\"%s\" stroke-width=\"1.5\"/>\n",
             it->fill ? hq_plot_color(it->color) : "none", it->fill ? it->opacity : 1.0, hq_plot_color(it->color));
   }
   if (p->zero) {
-    if (fr.xlo < 0 && fr.xhi > 0)
+    if (fr->xlo < 0 && fr->xhi > 0)
       fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#555555\" stroke-width=\"1\"/>\n",
-              px(&fr, 0), fr.y0, px(&fr, 0), fr.y0 + fr.ph);
-    if (fr.ylo < 0 && fr.yhi > 0)
+              px(fr, 0), fr->y0, px(fr, 0), fr->y0 + fr->ph);
+    if (fr->ylo < 0 && fr->yhi > 0)
       fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#555555\" stroke-width=\"1\"/>\n",
-              fr.x0, py(&fr, 0), fr.x0 + fr.pw, py(&fr, 0));
+              fr->x0, py(fr, 0), fr->x0 + fr->pw, py(fr, 0));
   }
   for (int i = 0; i < p->nitems; i++)
-    if (p->items[i].kind == K_LINE) line_svg(f, &fr, &p->items[i]);
+    if (p->items[i].kind == K_LINE) line_svg(f, fr, &p->items[i]);
   for (int i = 0; i < p->nitems; i++) {
     const item *it = &p->items[i];
     if (it->kind != K_SCATTER) continue;
     for (int k = 0; k < it->n; k++)
       if (isfinite(it->x[k]) && isfinite(it->y[k]))
-        marker_svg(f, it->marker, px(&fr, it->x[k]), py(&fr, it->y[k]), hq_plot_color(it->color));
+        marker_svg(f, it->marker, px(fr, it->x[k]), py(fr, it->y[k]), hq_plot_color(it->color));
   }
   fputs("</g>\n", f);
+}
+
+/* The text notes at their data points, and the frame around the plot area. */
+static void write_notes_and_frame(FILE *f, const hq_plot *p, const frame *fr) {
   for (int i = 0; i < p->nnotes; i++) {
-    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\">", px(&fr, p->notes[i].x) + 6, py(&fr, p->notes[i].y) - 6);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\">", px(fr, p->notes[i].x) + 6, py(fr, p->notes[i].y) - 6);
     put_escaped(f, p->notes[i].text);
     fputs("</text>\n", f);
   }
   fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"none\" stroke=\"#000000\" "
-             "stroke-width=\"1\"/>\n", fr.x0, fr.y0, fr.pw, fr.ph);
+             "stroke-width=\"1\"/>\n", fr->x0, fr->y0, fr->pw, fr->ph);
+}
 
-  /* axis labels and title */
+/* Axis labels and title. */
+static void write_labels(FILE *f, const hq_plot *p, const frame *fr) {
   if (p->xlabel) {
-    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"13\">", fr.x0 + fr.pw / 2, fr.y0 + fr.ph + 38);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"13\">", fr->x0 + fr->pw / 2,
+            fr->y0 + fr->ph + 38);
     put_escaped(f, p->xlabel);
     fputs("</text>\n", f);
   }
   if (p->ylabel) {
-    double yx = 18, yy = fr.y0 + fr.ph / 2;
+    double yx = 18, yy = fr->y0 + fr->ph / 2;
     fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 %.2f %.2f)\">",
             yx, yy, yx, yy);
     put_escaped(f, p->ylabel);
     fputs("</text>\n", f);
   }
   if (p->title) {
-    fprintf(f, "<text x=\"%.2f\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">", fr.x0 + fr.pw / 2);
+    fprintf(f, "<text x=\"%.2f\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">", fr->x0 + fr->pw / 2);
     put_escaped(f, p->title);
     fputs("</text>\n", f);
   }
+}
 
-  /* legend, right of the plot area */
-  if (nleg) {
-    double lx = fr.x0 + fr.pw + 14, ly = fr.y0 + 4;
-    fprintf(f, "<g font-size=\"12\">\n");
-    int row = 0;
-    for (int i = 0; i < p->nitems; i++) {
-      const item *it = &p->items[i];
-      if (!it->label) continue;
-      double yy = ly + 18 * row + 9;
-      const char *col = hq_plot_color(it->color);
-      if (it->kind == K_LINE) {
-        fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"1.8\"", lx, yy,
-                lx + 26, yy, col);
-        if (DASHES[it->dash]) fprintf(f, " stroke-dasharray=\"%s\"", DASHES[it->dash]);
-        fputs("/>\n", f);
-      } else if (it->kind == K_SCATTER) {
-        marker_svg(f, it->marker, lx + 13, yy, col);
-      } else {
-        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"26\" height=\"10\" fill=\"%s\" fill-opacity=\"%.3g\" stroke=\"%s\" "
-                   "stroke-width=\"1.5\"/>\n", lx, yy - 5, it->fill ? col : "none", it->fill ? it->opacity : 1.0, col);
-      }
-      fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", lx + 32, yy + 4);
-      put_escaped(f, it->label);
-      fputs("</text>\n", f);
-      row++;
+/* The legend, right of the plot area: a line, marker or swatch and the label of each item. */
+static void write_legend(FILE *f, const hq_plot *p, const frame *fr) {
+  double lx = fr->x0 + fr->pw + 14, ly = fr->y0 + 4;
+  fprintf(f, "<g font-size=\"12\">\n");
+  int row = 0;
+  for (int i = 0; i < p->nitems; i++) {
+    const item *it = &p->items[i];
+    if (!it->label) continue;
+    double yy = ly + 18 * row + 9;
+    const char *col = hq_plot_color(it->color);
+    if (it->kind == K_LINE) {
+      fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"1.8\"", lx, yy,
+              lx + 26, yy, col);
+      if (DASHES[it->dash]) fprintf(f, " stroke-dasharray=\"%s\"", DASHES[it->dash]);
+      fputs("/>\n", f);
+    } else if (it->kind == K_SCATTER) {
+      marker_svg(f, it->marker, lx + 13, yy, col);
+    } else {
+      fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"26\" height=\"10\" fill=\"%s\" fill-opacity=\"%.3g\" stroke=\"%s\" "
+                 "stroke-width=\"1.5\"/>\n", lx, yy - 5, it->fill ? col : "none", it->fill ? it->opacity : 1.0, col);
     }
-    fputs("</g>\n", f);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", lx + 32, yy + 4);
+    put_escaped(f, it->label);
+    fputs("</text>\n", f);
+    row++;
   }
+  fputs("</g>\n", f);
+}
+
+hq_status hq_plot_write(const hq_plot *p, FILE *f, hq_diag *d) {
+  frame fr;
+  int nleg = 0;
+  hq_status st = layout(p, &fr, &nleg, d);
+  if (st) return st;
+  write_head(f, p, &fr);
+  write_grid(f, &fr);
+  write_data(f, p, &fr);
+  write_notes_and_frame(f, p, &fr);
+  write_labels(f, p, &fr);
+  if (nleg) write_legend(f, p, &fr);
   fputs("</svg>\n", f);
   if (ferror(f)) return hq_diag_set(d, HQ_EIO, NULL, 0, 0, "plot: write error");
   return HQ_OK;
