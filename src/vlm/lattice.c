@@ -226,6 +226,186 @@ static void chord_points(double cs, int nc, int i, chord_pts *p)
   p->xe = w1 * p1.xe + w2 * p2.xe;
 }
 
+/* Strip geometry between sections A and B of surface s at the span fractions of sp. */
+static void strip_geometry(hq_vlm_strip_geom *S, const hq_avl_surface *s, const strip_span *sp, const double *arc,
+                           int isurf, int component, int first)
+{
+  const hq_avl_section *A = &s->sections[sp->k], *B = &s->sections[sp->k + 1];
+  double ul = sp->ul, ur = sp->ur, uc = sp->uc;
+  memset(S, 0, sizeof *S);
+  S->surface = isurf;
+  S->component = component;
+  lerp3(A->xle, B->xle, ul, S->le_l);
+  lerp3(A->xle, B->xle, ur, S->le_r);
+  lerp3(A->xle, B->xle, uc, S->le_c);
+  S->c_l = A->chord + ul * (B->chord - A->chord);
+  S->c_r = A->chord + ur * (B->chord - A->chord);
+  S->c_c = A->chord + uc * (B->chord - A->chord);
+  S->eta = arc[sp->k] + uc * (arc[sp->k + 1] - arc[sp->k]);
+  S->axis[0] = 0;
+  S->axis[1] = S->le_r[1] - S->le_l[1];
+  S->axis[2] = S->le_r[2] - S->le_l[2];
+  S->width = hypot(S->axis[1], S->axis[2]);
+  normalize(S->axis);
+  S->first = first;
+  S->n = s->nchord;
+  S->nowake = s->nowake;
+  S->noalbe = s->noalbe;
+  S->noload = s->noload;
+}
+
+/* Panel geometry of chord points cp on strip S: the bound leg, the control point (moved by
+ * CLAF) and the normal (incidence and camber slope ainc, with the chord weighting uw). */
+static void panel_geometry(hq_vlm_elem *E, const hq_vlm_strip_geom *S, const hq_avl_section *A,
+                           const hq_avl_section *B, const strip_span *sp, const chord_pts *cp, double uw, double ainc,
+                           double claf)
+{
+  double ul = sp->ul, ur = sp->ur, uc = sp->uc;
+  double nflat[3] = {0, -S->axis[2], S->axis[1]};
+  double x0 = cp->x0, x1 = cp->x1;
+  /* CLAF: the control point moves away from the bound vortex by that factor */
+  double fb = cp->xb, fc = fb + claf * (cp->xc - cp->xb);
+  if (fc > 1) fc = 1;
+  E->xc = fc;
+  E->x0 = x0;
+  E->x1 = x1;
+  for (int k = 0; k < 3; k++) {
+    E->a[k] = S->le_l[k];
+    E->b[k] = S->le_r[k];
+    E->cp[k] = S->le_c[k];
+  }
+  E->a[0] += fb * S->c_l;
+  E->b[0] += fb * S->c_r;
+  E->cp[0] += fc * S->c_c;
+  /* the bound leg's force point is at the control-point station, not its middle */
+  double wmid = (uc - ul) / (ur - ul);
+  for (int k = 0; k < 3; k++) E->mid[k] = E->a[k] + wmid * (E->b[k] - E->a[k]);
+  /* Camber slope: the mean slope over xa..xe around the control point (chord_points), not
+   * the point slope: the point slope of a splined airfoil mean line is noisy. */
+  double xa = cp->xa, xb = cp->xe;
+  double sa = (hq_vlm_camber_z(&A->camber, xb) - hq_vlm_camber_z(&A->camber, xa)) / (xb - xa);
+  double sb = (hq_vlm_camber_z(&B->camber, xb) - hq_vlm_camber_z(&B->camber, xa)) / (xb - xa);
+  double slope = (1 - uw) * sa + uw * sb;
+  double th = ainc - atan(slope);
+  /* Normal: perpendicular to the section's chord line turned by th (incidence and camber
+   * slope, about the spanwise axis projected onto the y-z plane, avl_doc.txt SECTION Ainc)
+   * and to the bound leg: d = cos th x - sin th nflat, t = (b - a) / width = tx x + axis,
+   * n = d x t / |d x t| = (sin th x + cos th nflat - sin th tx axis) / |.|. Where the bound
+   * leg is swept (taper, sweep), the tilted surface slopes spanwise and sideslip sees it.
+   * Against AVL 3.32: the wing's (flat, 2 deg incidence, swept quarter-chord) Clb went from
+   * +0.31 % to -0.00 %, CYb from +0.54 % to +0.00 %, stability-axis Cnb from -5.1 % to
+   * -1.0 %; supra0 (cambered, tapered) stays at Clb +0.03 %, CYb -0.02 %; plane is
+   * unchanged (its quarter-chord lines are unswept, tx = 0). The earlier rule (camber slope
+   * only, along the line of constant chord fraction through the control point) was right
+   * on supra0 by a cancellation: it left the incidence out (wing Clb +0.31 %), and with
+   * the incidence added on the same line supra0's Clb is +0.35 %, plane's +1.7 %. */
+  double tx = (E->b[0] - E->a[0]) / S->width;
+  double sth = sin(th), cth = cos(th), nn = hypot(1.0, sth * tx);
+  E->n0[0] = sth / nn;
+  E->n0[1] = (cth * nflat[1] - sth * tx * S->axis[1]) / nn;
+  E->n0[2] = (cth * nflat[2] - sth * tx * S->axis[2]) / nn;
+}
+
+/* Gains and rotation axes of the controls and design variables at panel [x0, x1] of the chord
+ * on strip S between sections A and B (nd of them: gain[nd], hinge[3 nd]). */
+static void panel_gains(const hq_vlm *v, const hq_vlm_strip_geom *S, const hq_avl_section *A,
+                        const hq_avl_section *B, double uc, double uw, double x0, double x1, double *gain,
+                        double *hinge)
+{
+  int nd = v->nvar_d;
+  for (int q = 0; q < nd; q++) {
+    gain[q] = 0;
+    hinge[3 * q] = hinge[3 * q + 1] = hinge[3 * q + 2] = 0;
+  }
+  for (int q = 0; q < v->nctrl; q++) {
+    const hq_avl_control *ca = find_control(A, q), *cb = find_control(B, q);
+    if (!ca || !cb) continue;
+    /* a straight hinge line between the sections' hinge points: x/c interpolates
+     * chord-weighted */
+    double xh = ca->xhinge + uw * (cb->xhinge - ca->xhinge);
+    /* Hinge lines independent of the discretisation: a panel the hinge crosses tilts by
+     * the fraction of its chord that lies on the control surface. */
+    double frac = xh >= 0 ? (x1 - xh) / (x1 - x0) : (-xh - x0) / (x1 - x0);
+    if (frac > 1) frac = 1;
+    if (frac <= 0) continue;
+    gain[q] = frac * (ca->gain + uc * (cb->gain - ca->gain));
+    double *h = &hinge[3 * q];
+    if (ca->hvec[0] == 0 && ca->hvec[1] == 0 && ca->hvec[2] == 0) {
+      for (int k = 0; k < 3; k++) h[k] = B->xle[k] - A->xle[k];
+      h[0] += fabs(cb->xhinge) * B->chord - fabs(ca->xhinge) * A->chord;
+    } else {
+      for (int k = 0; k < 3; k++) h[k] = ca->hvec[k];
+    }
+    normalize(h);
+  }
+  for (int q = 0; q < v->ndes; q++) {
+    double wa = design_weight(A, q), wb = design_weight(B, q);
+    gain[v->nctrl + q] = wa + uw * (wb - wa);
+    for (int k = 0; k < 3; k++) hinge[3 * (v->nctrl + q) + k] = S->axis[k];
+  }
+}
+
+/* The mirror image about y = Ydupl of the strips from s_first on (surface s with YDUPLICATE). */
+static void mirror_surface(hq_vlm *v, const hq_avl_surface *s, const strip_span *sp, int s_first)
+{
+  int nd = v->nvar_d;
+  /* mirror about y = Ydupl, strips in reverse order, edges swapped */
+  double y0 = s->ydupl;
+  int s_last = v->ns - 1;
+  for (int j = s_last; j >= s_first; j--) {
+    const hq_vlm_strip_geom *O = &v->s[j];
+    hq_vlm_strip_geom *S = &v->s[v->ns];
+    *S = *O;
+    S->dup = 1;
+    for (int k = 0; k < 3; k++) {
+      S->le_l[k] = O->le_r[k];
+      S->le_r[k] = O->le_l[k];
+    }
+    S->le_l[1] = 2 * y0 - O->le_r[1];
+    S->le_r[1] = 2 * y0 - O->le_l[1];
+    S->le_c[1] = 2 * y0 - O->le_c[1];
+    S->c_l = O->c_r;
+    S->c_r = O->c_l;
+    S->axis[0] = -O->axis[0];
+    S->axis[2] = -O->axis[2];
+    S->first = v->nv;
+    for (int i = 0; i < O->n; i++) {
+      int io = O->first + i;
+      const hq_vlm_elem *EO = &v->e[io];
+      hq_vlm_elem *E = &v->e[v->nv];
+      *E = *EO;
+      E->strip = v->ns;
+      for (int k = 0; k < 3; k++) {
+        E->a[k] = EO->b[k];
+        E->b[k] = EO->a[k];
+      }
+      E->a[1] = 2 * y0 - EO->b[1];
+      E->b[1] = 2 * y0 - EO->a[1];
+      E->mid[1] = 2 * y0 - EO->mid[1];
+      E->cp[1] = 2 * y0 - EO->cp[1];
+      E->n0[1] = -EO->n0[1];
+      const double *go = &v->dgain[(size_t)io * nd], *ho = &v->dhinge[(size_t)io * nd * 3];
+      double *gn = &v->dgain[(size_t)v->nv * nd], *hn = &v->dhinge[(size_t)v->nv * nd * 3];
+      for (int q = 0; q < nd; q++) {
+        double sg = 1.0;
+        if (q < v->nctrl) {
+          /* SgnDup of the control at the sections of this strip */
+          const hq_avl_section *A = &s->sections[sp[j - s_first].k];
+          const hq_avl_control *ca = find_control(A, q);
+          sg = ca ? ca->sgndup : 0.0;
+        }
+        gn[q] = go[q] * sg;
+        /* a rotation axis mirrors as a pseudo-vector */
+        hn[3 * q] = -ho[3 * q];
+        hn[3 * q + 1] = ho[3 * q + 1];
+        hn[3 * q + 2] = -ho[3 * q + 2];
+      }
+      v->nv++;
+    }
+    v->ns++;
+  }
+}
+
 static hq_status build_surface(builder *b, const hq_avl *g, int isurf, int component)
 {
   hq_vlm *v = b->v;
@@ -245,175 +425,28 @@ static hq_status build_surface(builder *b, const hq_avl *g, int isurf, int compo
   int s_first = v->ns;
   for (int j = 0; j < nsp; j++) {
     const hq_avl_section *A = &s->sections[sp[j].k], *B = &s->sections[sp[j].k + 1];
-    double ul = sp[j].ul, ur = sp[j].ur, uc = sp[j].uc;
+    double uc = sp[j].uc;
     hq_vlm_strip_geom *S = &v->s[v->ns];
-    memset(S, 0, sizeof *S);
-    S->surface = isurf;
-    S->component = component;
-    lerp3(A->xle, B->xle, ul, S->le_l);
-    lerp3(A->xle, B->xle, ur, S->le_r);
-    lerp3(A->xle, B->xle, uc, S->le_c);
-    S->c_l = A->chord + ul * (B->chord - A->chord);
-    S->c_r = A->chord + ur * (B->chord - A->chord);
-    S->c_c = A->chord + uc * (B->chord - A->chord);
-    S->eta = arc[sp[j].k] + uc * (arc[sp[j].k + 1] - arc[sp[j].k]);
-    S->axis[0] = 0;
-    S->axis[1] = S->le_r[1] - S->le_l[1];
-    S->axis[2] = S->le_r[2] - S->le_l[2];
-    S->width = hypot(S->axis[1], S->axis[2]);
-    normalize(S->axis);
-    S->first = v->nv;
-    S->n = nc;
-    S->nowake = s->nowake;
-    S->noalbe = s->noalbe;
-    S->noload = s->noload;
+    strip_geometry(S, s, &sp[j], arc, isurf, component, v->nv);
     /* Incidence (with its design-variable perturbations) and camber slope are interpolated
      * chord-weighted, u c_B / c: with plain linear interpolation supra0's twist design
      * derivative CLg was 7.7 % above AVL's, with this weighting -0.25 %. */
     double uw = uc * B->chord / (A->chord * (1 - uc) + B->chord * uc);
     double ainc = A->ainc + uw * (B->ainc - A->ainc);
     double claf = A->claf + uc * (B->claf - A->claf);
-    double nflat[3] = {0, -S->axis[2], S->axis[1]};
     for (int i = 0; i < nc; i++) {
       chord_pts cp;
       chord_points(s->cspace, nc, i, &cp);
-      double x0 = cp.x0, x1 = cp.x1;
-      /* CLAF: the control point moves away from the bound vortex by that factor */
-      double fb = cp.xb, fc = fb + claf * (cp.xc - cp.xb);
-      if (fc > 1) fc = 1;
       hq_vlm_elem *E = &v->e[v->nv];
       E->strip = v->ns;
-      E->xc = fc;
-      E->x0 = x0;
-      E->x1 = x1;
-      for (int k = 0; k < 3; k++) {
-        E->a[k] = S->le_l[k];
-        E->b[k] = S->le_r[k];
-        E->cp[k] = S->le_c[k];
-      }
-      E->a[0] += fb * S->c_l;
-      E->b[0] += fb * S->c_r;
-      E->cp[0] += fc * S->c_c;
-      /* the bound leg's force point is at the control-point station, not its middle */
-      double wmid = (uc - ul) / (ur - ul);
-      for (int k = 0; k < 3; k++) E->mid[k] = E->a[k] + wmid * (E->b[k] - E->a[k]);
-      /* Camber slope: the mean slope over xa..xe around the control point (chord_points), not
-       * the point slope: the point slope of a splined airfoil mean line is noisy. */
-      double xa = cp.xa, xb = cp.xe;
-      double sa = (hq_vlm_camber_z(&A->camber, xb) - hq_vlm_camber_z(&A->camber, xa)) / (xb - xa);
-      double sb = (hq_vlm_camber_z(&B->camber, xb) - hq_vlm_camber_z(&B->camber, xa)) / (xb - xa);
-      double slope = (1 - uw) * sa + uw * sb;
-      double th = ainc - atan(slope);
-      /* Normal: perpendicular to the section's chord line turned by th (incidence and camber
-       * slope, about the spanwise axis projected onto the y-z plane, avl_doc.txt SECTION Ainc)
-       * and to the bound leg: d = cos th x - sin th nflat, t = (b - a) / width = tx x + axis,
-       * n = d x t / |d x t| = (sin th x + cos th nflat - sin th tx axis) / |.|. Where the bound
-       * leg is swept (taper, sweep), the tilted surface slopes spanwise and sideslip sees it.
-       * Against AVL 3.32: the wing's (flat, 2 deg incidence, swept quarter-chord) Clb went from
-       * +0.31 % to -0.00 %, CYb from +0.54 % to +0.00 %, stability-axis Cnb from -5.1 % to
-       * -1.0 %; supra0 (cambered, tapered) stays at Clb +0.03 %, CYb -0.02 %; plane is
-       * unchanged (its quarter-chord lines are unswept, tx = 0). The earlier rule (camber slope
-       * only, along the line of constant chord fraction through the control point) was right
-       * on supra0 by a cancellation: it left the incidence out (wing Clb +0.31 %), and with
-       * the incidence added on the same line supra0's Clb is +0.35 %, plane's +1.7 %. */
-      double tx = (E->b[0] - E->a[0]) / S->width;
-      double sth = sin(th), cth = cos(th), nn = hypot(1.0, sth * tx);
-      E->n0[0] = sth / nn;
-      E->n0[1] = (cth * nflat[1] - sth * tx * S->axis[1]) / nn;
-      E->n0[2] = (cth * nflat[2] - sth * tx * S->axis[2]) / nn;
-      double *gain = &v->dgain[(size_t)v->nv * nd];
-      double *hinge = &v->dhinge[(size_t)v->nv * nd * 3];
-      for (int q = 0; q < nd; q++) {
-        gain[q] = 0;
-        hinge[3 * q] = hinge[3 * q + 1] = hinge[3 * q + 2] = 0;
-      }
-      for (int q = 0; q < v->nctrl; q++) {
-        const hq_avl_control *ca = find_control(A, q), *cb = find_control(B, q);
-        if (!ca || !cb) continue;
-        /* a straight hinge line between the sections' hinge points: x/c interpolates
-         * chord-weighted */
-        double xh = ca->xhinge + uw * (cb->xhinge - ca->xhinge);
-        /* Hinge lines independent of the discretisation: a panel the hinge crosses tilts by
-         * the fraction of its chord that lies on the control surface. */
-        double frac = xh >= 0 ? (x1 - xh) / (x1 - x0) : (-xh - x0) / (x1 - x0);
-        if (frac > 1) frac = 1;
-        if (frac <= 0) continue;
-        gain[q] = frac * (ca->gain + uc * (cb->gain - ca->gain));
-        double *h = &hinge[3 * q];
-        if (ca->hvec[0] == 0 && ca->hvec[1] == 0 && ca->hvec[2] == 0) {
-          for (int k = 0; k < 3; k++) h[k] = B->xle[k] - A->xle[k];
-          h[0] += fabs(cb->xhinge) * B->chord - fabs(ca->xhinge) * A->chord;
-        } else {
-          for (int k = 0; k < 3; k++) h[k] = ca->hvec[k];
-        }
-        normalize(h);
-      }
-      for (int q = 0; q < v->ndes; q++) {
-        double wa = design_weight(A, q), wb = design_weight(B, q);
-        gain[v->nctrl + q] = wa + uw * (wb - wa);
-        for (int k = 0; k < 3; k++) hinge[3 * (v->nctrl + q) + k] = S->axis[k];
-      }
+      panel_geometry(E, S, A, B, &sp[j], &cp, uw, ainc, claf);
+      panel_gains(v, S, A, B, uc, uw, cp.x0, cp.x1, &v->dgain[(size_t)v->nv * nd],
+                  &v->dhinge[(size_t)v->nv * nd * 3]);
       v->nv++;
     }
     v->ns++;
   }
-  if (s->ydup) {
-    /* mirror about y = Ydupl, strips in reverse order, edges swapped */
-    double y0 = s->ydupl;
-    int s_last = v->ns - 1;
-    for (int j = s_last; j >= s_first; j--) {
-      const hq_vlm_strip_geom *O = &v->s[j];
-      hq_vlm_strip_geom *S = &v->s[v->ns];
-      *S = *O;
-      S->dup = 1;
-      for (int k = 0; k < 3; k++) {
-        S->le_l[k] = O->le_r[k];
-        S->le_r[k] = O->le_l[k];
-      }
-      S->le_l[1] = 2 * y0 - O->le_r[1];
-      S->le_r[1] = 2 * y0 - O->le_l[1];
-      S->le_c[1] = 2 * y0 - O->le_c[1];
-      S->c_l = O->c_r;
-      S->c_r = O->c_l;
-      S->axis[0] = -O->axis[0];
-      S->axis[2] = -O->axis[2];
-      S->first = v->nv;
-      for (int i = 0; i < O->n; i++) {
-        int io = O->first + i;
-        const hq_vlm_elem *EO = &v->e[io];
-        hq_vlm_elem *E = &v->e[v->nv];
-        *E = *EO;
-        E->strip = v->ns;
-        for (int k = 0; k < 3; k++) {
-          E->a[k] = EO->b[k];
-          E->b[k] = EO->a[k];
-        }
-        E->a[1] = 2 * y0 - EO->b[1];
-        E->b[1] = 2 * y0 - EO->a[1];
-        E->mid[1] = 2 * y0 - EO->mid[1];
-        E->cp[1] = 2 * y0 - EO->cp[1];
-        E->n0[1] = -EO->n0[1];
-        const double *go = &v->dgain[(size_t)io * nd], *ho = &v->dhinge[(size_t)io * nd * 3];
-        double *gn = &v->dgain[(size_t)v->nv * nd], *hn = &v->dhinge[(size_t)v->nv * nd * 3];
-        for (int q = 0; q < nd; q++) {
-          double sg = 1.0;
-          if (q < v->nctrl) {
-            /* SgnDup of the control at the sections of this strip */
-            const hq_avl_section *A = &s->sections[sp[j - s_first].k];
-            const hq_avl_control *ca = find_control(A, q);
-            sg = ca ? ca->sgndup : 0.0;
-          }
-          gn[q] = go[q] * sg;
-          /* a rotation axis mirrors as a pseudo-vector */
-          hn[3 * q] = -ho[3 * q];
-          hn[3 * q + 1] = ho[3 * q + 1];
-          hn[3 * q + 2] = -ho[3 * q + 2];
-        }
-        v->nv++;
-      }
-      v->ns++;
-    }
-  }
+  if (s->ydup) mirror_surface(v, s, sp, s_first);
 out:
   free(sp);
   free(arc);
