@@ -258,11 +258,9 @@ static int control_on_ydup(const hq_avl *g, int q)
   return 0;
 }
 
-hq_status hq_vlm_tables_compute(const hq_avl *g, const hq_vlm_options *o, const double *alpha, int nalpha,
-                                const double *mach, int nmach, const char *const *split, int nsplit,
-                                int second_order, hq_vlm_tables **out, hq_diag *d)
+/* The grid: at least 2 angles of attack and 1 Mach number, each increasing, subsonic Mach. */
+static hq_status check_grid(const double *alpha, int nalpha, const double *mach, int nmach, hq_diag *d)
 {
-  *out = NULL;
   if (nalpha < 2 || nmach < 1)
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "VLM tables need at least 2 angles of attack and 1 Mach number");
   for (int i = 0; i < nalpha; i++)
@@ -272,51 +270,48 @@ hq_status hq_vlm_tables_compute(const hq_avl *g, const hq_vlm_options *o, const 
     if (!(mach[i] >= 0 && mach[i] < 1) || (i && !(mach[i] > mach[i - 1])))
       return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0,
                          "VLM tables: the Mach numbers must be increasing, in 0 <= M < 1 (got %g)", mach[i]);
-  hq_vlm_options od;
-  hq_vlm_options_default(&od);
-  if (o) od = *o;
+  return HQ_OK;
+}
 
-  int nctrl = g->ncontrol;
-  int *ctrl_split = calloc((size_t)nctrl + 1, sizeof *ctrl_split), *ctrl_var = calloc((size_t)nctrl + 1, sizeof *ctrl_var);
-  int *so_var = second_order ? calloc((size_t)nctrl + 1, sizeof *so_var) : NULL;
-  hq_vlm_tables *t = calloc(1, sizeof *t);
-  hq_avl *gb = NULL, *gr = NULL;
-  hq_status s = HQ_OK;
-  if (!ctrl_split || !ctrl_var || !t || (second_order && !so_var)) goto nomem;
+/* ctrl_split[q] = 1 for each control named in split (each must be on a YDUPLICATE surface). */
+static hq_status mark_split_controls(const hq_avl *g, const char *const *split, int nsplit, int *ctrl_split,
+                                     hq_diag *d)
+{
   for (int k = 0; k < nsplit; k++) {
     int q = hq_avl_control_index(g, split[k]);
-    if (q < 0) {
-      s = hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "per-side control '%s': %s has no such control", split[k],
-                      g->path[0] ? g->path : "the geometry");
-      goto fail;
-    }
-    if (!control_on_ydup(g, q)) {
-      s = hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "per-side control '%s' is on no YDUPLICATE surface", split[k]);
-      goto fail;
-    }
+    if (q < 0)
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "per-side control '%s': %s has no such control", split[k],
+                         g->path[0] ? g->path : "the geometry");
+    if (!control_on_ydup(g, q))
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "per-side control '%s' is on no YDUPLICATE surface", split[k]);
     ctrl_split[q] = 1;
   }
+  return HQ_OK;
+}
+
+/* The variables' layout: the base ones, then each control (two when split per side), then with
+ * second_order each control's cross terms (see store_second); ctrl_var[q] and so_var[q] are
+ * their first indices. Returns the number of variables. */
+static int variable_layout(int nctrl, const int *ctrl_split, int second_order, int *ctrl_var, int *so_var)
+{
   int nvar = HQ_VLMT_V_NBASE;
   for (int q = 0; q < nctrl; q++) {
     ctrl_var[q] = nvar;
     nvar += ctrl_split[q] ? 2 : 1;
   }
   if (second_order)
-    for (int q = 0; q < nctrl; q++) { /* see store_second for the layout */
+    for (int q = 0; q < nctrl; q++) {
       so_var[q] = nvar;
       nvar += ctrl_split[q] ? 11 : 5;
     }
-  t->nalpha = nalpha;
-  t->nmach = nmach;
-  t->nvar = nvar;
-  t->alpha = malloc((size_t)nalpha * sizeof *t->alpha);
-  t->mach = malloc((size_t)nmach * sizeof *t->mach);
-  t->var_name = calloc((size_t)nvar, sizeof *t->var_name);
-  t->var_times = calloc((size_t)nvar, sizeof *t->var_times);
-  t->v = calloc((size_t)nvar * HQ_VLMT_NCOEF * (size_t)nalpha * (size_t)nmach, sizeof *t->v);
-  if (!t->alpha || !t->mach || !t->var_name || !t->var_times || !t->v) goto nomem;
-  memcpy(t->alpha, alpha, (size_t)nalpha * sizeof *alpha);
-  memcpy(t->mach, mach, (size_t)nmach * sizeof *mach);
+  return nvar;
+}
+
+/* Names of the variables (var_name) and of what each multiplies (var_times): the base ones and
+ * the controls. */
+static void name_variables(hq_vlm_tables *t, const hq_avl *g, const int *ctrl_var, const int *ctrl_split)
+{
+  int nctrl = g->ncontrol;
   static const char *const base_names[HQ_VLMT_V_NBASE] = {"0", "beta", "p", "q", "r"};
   static const char *const base_times[HQ_VLMT_V_NBASE] = {"", "beta", "p_hat", "q_hat", "r_hat"};
   for (int j = 0; j < HQ_VLMT_V_NBASE; j++) {
@@ -333,30 +328,69 @@ hq_status hq_vlm_tables_compute(const hq_avl *g, const hq_vlm_options *o, const 
       snprintf(t->var_name[j], sizeof t->var_name[j], "%s", g->control_names[q]);
     memcpy(t->var_times[j], t->var_name[j], sizeof t->var_times[j]);
   }
-  if (second_order) {
-    static const char *const xs[4] = {"beta", "p", "q", "r"}, *const xt[4] = {"beta", "p_hat", "q_hat", "r_hat"};
-    for (int q = 0; q < nctrl; q++) {
-      int sides = ctrl_split[q] ? 2 : 1;
-      for (int side = 0; side < sides; side++) {
-        char cn[HQ_AVL_NAME + 8];
-        snprintf(cn, sizeof cn, "%s", t->var_name[ctrl_var[q] + side]);
-        int j = so_var[q] + 5 * side;
-        for (int x = 0; x < 4; x++) {
-          snprintf(t->var_name[j + x], sizeof t->var_name[0], "%s_%s", cn, xs[x]);
-          snprintf(t->var_times[j + x], sizeof t->var_times[0], "%s * %s", cn, xt[x]);
-        }
-        snprintf(t->var_name[j + 4], sizeof t->var_name[0], "%s_%s", cn, cn);
-        snprintf(t->var_times[j + 4], sizeof t->var_times[0], "%s * %s", cn, cn);
+}
+
+/* Names of the second-order variables: each control side times beta, p, q, r and itself, and
+ * a split control's left times right. */
+static void name_second_order(hq_vlm_tables *t, int nctrl, const int *ctrl_var, const int *ctrl_split,
+                              const int *so_var)
+{
+  static const char *const xs[4] = {"beta", "p", "q", "r"}, *const xt[4] = {"beta", "p_hat", "q_hat", "r_hat"};
+  for (int q = 0; q < nctrl; q++) {
+    int sides = ctrl_split[q] ? 2 : 1;
+    for (int side = 0; side < sides; side++) {
+      char cn[HQ_AVL_NAME + 8];
+      snprintf(cn, sizeof cn, "%s", t->var_name[ctrl_var[q] + side]);
+      int j = so_var[q] + 5 * side;
+      for (int x = 0; x < 4; x++) {
+        snprintf(t->var_name[j + x], sizeof t->var_name[0], "%s_%s", cn, xs[x]);
+        snprintf(t->var_times[j + x], sizeof t->var_times[0], "%s * %s", cn, xt[x]);
       }
-      if (ctrl_split[q]) {
-        char l[HQ_AVL_NAME + 8], r[HQ_AVL_NAME + 8];
-        snprintf(l, sizeof l, "%s", t->var_name[ctrl_var[q]]);
-        snprintf(r, sizeof r, "%s", t->var_name[ctrl_var[q] + 1]);
-        snprintf(t->var_name[so_var[q] + 10], sizeof t->var_name[0], "%s_%s", l, r);
-        snprintf(t->var_times[so_var[q] + 10], sizeof t->var_times[0], "%s * %s", l, r);
-      }
+      snprintf(t->var_name[j + 4], sizeof t->var_name[0], "%s_%s", cn, cn);
+      snprintf(t->var_times[j + 4], sizeof t->var_times[0], "%s * %s", cn, cn);
+    }
+    if (ctrl_split[q]) {
+      char l[HQ_AVL_NAME + 8], r[HQ_AVL_NAME + 8];
+      snprintf(l, sizeof l, "%s", t->var_name[ctrl_var[q]]);
+      snprintf(r, sizeof r, "%s", t->var_name[ctrl_var[q] + 1]);
+      snprintf(t->var_name[so_var[q] + 10], sizeof t->var_name[0], "%s_%s", l, r);
+      snprintf(t->var_times[so_var[q] + 10], sizeof t->var_times[0], "%s * %s", l, r);
     }
   }
+}
+
+hq_status hq_vlm_tables_compute(const hq_avl *g, const hq_vlm_options *o, const double *alpha, int nalpha,
+                                const double *mach, int nmach, const char *const *split, int nsplit,
+                                int second_order, hq_vlm_tables **out, hq_diag *d)
+{
+  *out = NULL;
+  hq_status s = check_grid(alpha, nalpha, mach, nmach, d);
+  if (s) return s;
+  hq_vlm_options od;
+  hq_vlm_options_default(&od);
+  if (o) od = *o;
+
+  int nctrl = g->ncontrol;
+  int *ctrl_split = calloc((size_t)nctrl + 1, sizeof *ctrl_split), *ctrl_var = calloc((size_t)nctrl + 1, sizeof *ctrl_var);
+  int *so_var = second_order ? calloc((size_t)nctrl + 1, sizeof *so_var) : NULL;
+  hq_vlm_tables *t = calloc(1, sizeof *t);
+  hq_avl *gb = NULL, *gr = NULL;
+  if (!ctrl_split || !ctrl_var || !t || (second_order && !so_var)) goto nomem;
+  if ((s = mark_split_controls(g, split, nsplit, ctrl_split, d))) goto fail;
+  int nvar = variable_layout(nctrl, ctrl_split, second_order, ctrl_var, so_var);
+  t->nalpha = nalpha;
+  t->nmach = nmach;
+  t->nvar = nvar;
+  t->alpha = malloc((size_t)nalpha * sizeof *t->alpha);
+  t->mach = malloc((size_t)nmach * sizeof *t->mach);
+  t->var_name = calloc((size_t)nvar, sizeof *t->var_name);
+  t->var_times = calloc((size_t)nvar, sizeof *t->var_times);
+  t->v = calloc((size_t)nvar * HQ_VLMT_NCOEF * (size_t)nalpha * (size_t)nmach, sizeof *t->v);
+  if (!t->alpha || !t->mach || !t->var_name || !t->var_times || !t->v) goto nomem;
+  memcpy(t->alpha, alpha, (size_t)nalpha * sizeof *alpha);
+  memcpy(t->mach, mach, (size_t)nmach * sizeof *mach);
+  name_variables(t, g, ctrl_var, ctrl_split);
+  if (second_order) name_second_order(t, nctrl, ctrl_var, ctrl_split, so_var);
   t->sref = g->sref;
   t->cref = g->cref;
   t->bref = g->bref;
