@@ -58,7 +58,6 @@ int hq_cli_aircraft_setup(const char *cmd, const hq_cli_aircraft_opts *o, const 
 
 /* Options that give the flight condition, shared by trim, linearize, modes and sim. */
 #include "hqkit/atmos.h"
-#include "hqkit/trim.h"
 
 typedef struct {
   int nspeed, straight;

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "hqkit/dynamics.h"
+#include "hqkit/core/util.h"
 #include "hqkit/linear/linearize.h"
 
 #define DEG (M_PI / 180.0)
@@ -103,7 +104,7 @@ void hq_linearizer_free(hq_linearizer *L)
   free(L);
 }
 
-static void *zalloc(size_t count, size_t size) { return calloc(count ? count : 1, size); }
+
 
 /* the evaluation aircraft: ac with the linearizer's layout */
 static void make_eval_aircraft(const hq_linearizer *L, const hq_aircraft *ac, hq_aircraft *acw)
@@ -135,7 +136,7 @@ static hq_status build_layout(hq_linearizer *L, const hq_aircraft *ac, hq_diag *
     }
   L->nxs = nx;
   if (L->effector_mode) {
-    L->eff = zalloc((size_t)m->neffectors, sizeof *L->eff);
+    L->eff = hq_zalloc((size_t)m->neffectors, sizeof *L->eff);
     if (!L->eff) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "linearize: out of memory");
     L->mcopy = *m;
     for (int k = 0; k < m->neffectors; k++) {
@@ -243,10 +244,10 @@ hq_linearizer *hq_linearizer_alloc(const hq_aircraft *ac, const hq_linearize_opt
   make_eval_aircraft(L, ac, &tmpl);
   tmpl.model = m; /* names from the real model */
   int ncs = L->nxs, nci = 0;
-  sc = zalloc((size_t)ncs, sizeof *sc);
-  ic = zalloc((size_t)(m->neffectors + m->ninputs), sizeof *ic);
-  sel_x = zalloc((size_t)ncs + opt->n_states, sizeof *sel_x);
-  sel_u = zalloc((size_t)(m->neffectors + m->ninputs) + opt->n_inputs, sizeof *sel_u);
+  sc = hq_zalloc((size_t)ncs, sizeof *sc);
+  ic = hq_zalloc((size_t)(m->neffectors + m->ninputs), sizeof *ic);
+  sel_x = hq_zalloc((size_t)ncs + opt->n_states, sizeof *sel_x);
+  sel_u = hq_zalloc((size_t)(m->neffectors + m->ninputs) + opt->n_inputs, sizeof *sel_u);
   if (!sc || !ic || !sel_x || !sel_u) goto oom;
   for (int i = 0; i < ncs; i++) {
     hq_aircraft_state_name(&tmpl, i, sc[i].name, sizeof sc[i].name, &sc[i].unit);
@@ -301,26 +302,26 @@ hq_linearizer *hq_linearizer_alloc(const hq_aircraft *ac, const hq_linearize_opt
   L->p = p;
   L->nz = (size_t)L->nxe + (size_t)m->ninputs;
   L->nf = n + p;
-  L->cols = zalloc(n + mm, sizeof *L->cols);
-  L->out_code = zalloc(p, sizeof *L->out_code);
-  L->u_scale = zalloc(mm, sizeof *L->u_scale);
-  L->step_fixed = zalloc(n + mm, sizeof *L->step_fixed);
-  L->col_unit = zalloc(n + mm, sizeof *L->col_unit);
-  L->steps = zalloc(n + mm, sizeof *L->steps);
-  L->z0 = zalloc(L->nz, sizeof *L->z0);
-  L->J = zalloc(L->nf * (n + mm), sizeof *L->J);
-  L->Jerr = zalloc(L->nf * (n + mm), sizeof *L->Jerr);
-  L->f0 = zalloc(L->nf, sizeof *L->f0);
-  L->xdot_full = zalloc((size_t)L->nxe, sizeof *L->xdot_full);
-  L->info = zalloc(n + mm, sizeof *L->info);
-  L->Aerr = zalloc(n * n, sizeof(double));
-  L->Berr = zalloc(n * mm, sizeof(double));
-  L->Cerr = zalloc(p * n, sizeof(double));
-  L->Derr = zalloc(p * mm, sizeof(double));
-  L->x0 = zalloc(n, sizeof(double));
-  L->u0 = zalloc(mm, sizeof(double));
-  L->xdot0 = zalloc(n, sizeof(double));
-  L->y0 = zalloc(p, sizeof(double));
+  L->cols = hq_zalloc(n + mm, sizeof *L->cols);
+  L->out_code = hq_zalloc(p, sizeof *L->out_code);
+  L->u_scale = hq_zalloc(mm, sizeof *L->u_scale);
+  L->step_fixed = hq_zalloc(n + mm, sizeof *L->step_fixed);
+  L->col_unit = hq_zalloc(n + mm, sizeof *L->col_unit);
+  L->steps = hq_zalloc(n + mm, sizeof *L->steps);
+  L->z0 = hq_zalloc(L->nz, sizeof *L->z0);
+  L->J = hq_zalloc(L->nf * (n + mm), sizeof *L->J);
+  L->Jerr = hq_zalloc(L->nf * (n + mm), sizeof *L->Jerr);
+  L->f0 = hq_zalloc(L->nf, sizeof *L->f0);
+  L->xdot_full = hq_zalloc((size_t)L->nxe, sizeof *L->xdot_full);
+  L->info = hq_zalloc(n + mm, sizeof *L->info);
+  L->Aerr = hq_zalloc(n * n, sizeof(double));
+  L->Berr = hq_zalloc(n * mm, sizeof(double));
+  L->Cerr = hq_zalloc(p * n, sizeof(double));
+  L->Derr = hq_zalloc(p * mm, sizeof(double));
+  L->x0 = hq_zalloc(n, sizeof(double));
+  L->u0 = hq_zalloc(mm, sizeof(double));
+  L->xdot0 = hq_zalloc(n, sizeof(double));
+  L->y0 = hq_zalloc(p, sizeof(double));
   L->ss = hq_statespace_alloc(n, mm, p);
   L->jw = hq_jacobian_alloc(L->nz, L->nf);
   if (!L->cols || !L->out_code || !L->u_scale || !L->step_fixed || !L->col_unit || !L->steps || !L->z0 || !L->J || !L->Jerr ||
