@@ -20,7 +20,6 @@ int hq_cli_quantity(const char *cmd, const char *opt, const char *text, hq_dim w
 
 /* 1 if argv[i] is "-h" or "--help". */
 int hq_cli_is_help(const char *arg);
-#endif
 
 /* Options that choose the aircraft, shared by eval, trim, linearize, modes and sim:
  * --dataset NAME, --mass-case NAME, --cg FRACTION (of the MAC), --engine-out N (1-based),
@@ -98,3 +97,5 @@ void hq_cli_point_opts_init(hq_cli_point_opts *o);
 int hq_cli_point_opt(const char *cmd, int argc, char **argv, int *i, hq_cli_point_opts *o);
 /* The configured aircraft and the trim target; 0 or an exit code after a message. */
 int hq_cli_point_setup(const char *cmd, const hq_cli_point_opts *o, const hq_model *m, hq_aircraft *ac, hq_trim_target *t);
+
+#endif
