@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Streaming JSON writer. Layout: one item per line, two-space indentation, empty
- * containers as {} and [], quantities inline. Output bytes depend only on the calls made
- * (numbers %.10g in the C locale, negative zero as 0), so reports compare byte for byte. */
+ * containers as {} and [], quantities and the _inline containers on one line. Output bytes
+ * depend only on the calls made (numbers %.10g or the digits asked for, in the C locale,
+ * negative zero as 0), so reports compare byte for byte. */
 #include "hqkit/json.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void hq_json_init(hq_json *j, FILE *f)
@@ -32,8 +34,12 @@ static void before_item(hq_json *j)
     return;
   }
   if (j->depth > 0) {
-    if (j->count[j->depth] > 0) fputc(',', j->f);
-    indent(j, j->depth);
+    if (j->inline_from && j->depth >= j->inline_from) {
+      if (j->count[j->depth] > 0) fputs(", ", j->f);
+    } else {
+      if (j->count[j->depth] > 0) fputc(',', j->f);
+      indent(j, j->depth);
+    }
   }
   j->count[j->depth]++;
 }
@@ -58,17 +64,28 @@ static void write_string(FILE *f, const char *s)
   fputc('"', f);
 }
 
-static void write_number(FILE *f, double v)
+static void write_number_digits(FILE *f, double v, int digits)
 {
   if (!isfinite(v)) {
     fputs("null", f);
     return;
   }
   if (v == 0.0) v = 0.0; /* -0 -> 0 */
-  fprintf(f, "%.10g", v);
+  if (digits > 0) {
+    fprintf(f, "%.*g", digits > 17 ? 17 : digits, v);
+    return;
+  }
+  char buf[40];
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (strtod(buf, NULL) == v) break;
+  }
+  fputs(buf, f);
 }
 
-static void open_container(hq_json *j, char c)
+static void write_number(FILE *f, double v) { write_number_digits(f, v, 10); }
+
+static void open_container(hq_json *j, char c, int on_one_line)
 {
   if (suppressed(j)) {
     j->depth++;
@@ -83,6 +100,13 @@ static void open_container(hq_json *j, char c)
   fputc(c, j->f);
   j->depth++;
   j->count[j->depth] = 0;
+  if (on_one_line && !j->inline_from) j->inline_from = j->depth;
+}
+
+/* After closing a container: leave one-line mode when its outermost container is closed. */
+static void end_inline(hq_json *j)
+{
+  if (j->inline_from > j->depth) j->inline_from = 0;
 }
 
 static void close_container(hq_json *j, char c)
@@ -95,19 +119,24 @@ static void close_container(hq_json *j, char c)
   if (j->depth == HQ_JSON_MAXDEPTH) {
     j->depth = HQ_JSON_MAXDEPTH - 1;
     j->pending_key = 0;
+    end_inline(j);
     return;
   }
   int had = j->count[j->depth] > 0;
+  int on_one_line = j->inline_from && j->depth >= j->inline_from;
   j->depth--;
   j->pending_key = 0;
-  if (had) indent(j, j->depth);
+  end_inline(j);
+  if (had && !on_one_line) indent(j, j->depth);
   fputc(c, j->f);
 }
 
-void hq_json_begin_object(hq_json *j) { open_container(j, '{'); }
+void hq_json_begin_object(hq_json *j) { open_container(j, '{', 0); }
 void hq_json_end_object(hq_json *j) { close_container(j, '}'); }
-void hq_json_begin_array(hq_json *j) { open_container(j, '['); }
+void hq_json_begin_array(hq_json *j) { open_container(j, '[', 0); }
 void hq_json_end_array(hq_json *j) { close_container(j, ']'); }
+void hq_json_begin_object_inline(hq_json *j) { open_container(j, '{', 1); }
+void hq_json_begin_array_inline(hq_json *j) { open_container(j, '[', 1); }
 
 void hq_json_key(hq_json *j, const char *key)
 {
@@ -131,6 +160,13 @@ void hq_json_number(hq_json *j, double v)
   if (suppressed(j)) return;
   before_item(j);
   write_number(j->f, v);
+}
+
+void hq_json_number_digits(hq_json *j, double v, int digits)
+{
+  if (suppressed(j)) return;
+  before_item(j);
+  write_number_digits(j->f, v, digits);
 }
 
 void hq_json_int(hq_json *j, long v)

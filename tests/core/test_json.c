@@ -153,5 +153,68 @@ int main(void)
     CHECK(s[strlen(s) - 2] == ']' && j.depth == 0);
   }
   free(s);
+  /* one-line containers: inside a pretty document, nested, empty; pretty again after */
+  start(&j);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "states");
+  hq_json_begin_array_inline(&j);
+  hq_json_begin_object(&j);   /* nested: on the line too */
+  hq_json_key(&j, "name");
+  hq_json_string(&j, "VT");
+  hq_json_key(&j, "unit");
+  hq_json_string(&j, "ft/s");
+  hq_json_end_object(&j);
+  hq_json_begin_object_inline(&j);
+  hq_json_end_object(&j);
+  hq_json_quantity(&j, 1, "m");
+  hq_json_end_array(&j);
+  hq_json_key(&j, "A");
+  hq_json_begin_array(&j);
+  hq_json_begin_array_inline(&j);
+  hq_json_number(&j, 1);
+  hq_json_number(&j, -2);
+  hq_json_end_array(&j);
+  hq_json_begin_array_inline(&j);
+  hq_json_end_array(&j);
+  hq_json_end_array(&j);
+  hq_json_key(&j, "after");
+  hq_json_begin_array(&j);
+  hq_json_int(&j, 3);
+  hq_json_end_array(&j);
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
+  s = stop(&j);
+  CHECK_STR(s, "{\n"
+               "  \"states\": [{\"name\": \"VT\", \"unit\": \"ft/s\"}, {}, {\"value\": 1, \"unit\": \"m\"}],\n"
+               "  \"A\": [\n"
+               "    [1, -2],\n"
+               "    []\n"
+               "  ],\n"
+               "  \"after\": [\n"
+               "    3\n"
+               "  ]\n"
+               "}\n");
+  CHECK(j.depth == 0 && j.inline_from == 0);
+  free(s);
+
+  /* chosen digits; HQ_JSON_EXACT: shortest that reads back; NaN, Inf and -0 as always */
+  start(&j);
+  hq_json_begin_array_inline(&j);
+  hq_json_number_digits(&j, 1.0 / 3.0, 6);
+  hq_json_number_digits(&j, 0.1, 17);
+  hq_json_number_digits(&j, 0.1, HQ_JSON_EXACT);
+  hq_json_number_digits(&j, 57.29577951308232, HQ_JSON_EXACT);
+  hq_json_number_digits(&j, 0.1 + 0.2, HQ_JSON_EXACT);
+  hq_json_number_digits(&j, -0.0, HQ_JSON_EXACT);
+  hq_json_number_digits(&j, -0.0, 6);
+  hq_json_number_digits(&j, NAN, HQ_JSON_EXACT);
+  hq_json_number_digits(&j, -INFINITY, 6);
+  hq_json_number_digits(&j, 2.5, 40);
+  hq_json_end_array(&j);
+  hq_json_finish(&j);
+  s = stop(&j);
+  CHECK_STR(s, "[0.333333, 0.10000000000000001, 0.1, 57.29577951308232, 0.30000000000000004, 0, 0, null, null, "
+               "2.5]\n");
+  free(s);
   CHECK_DONE();
 }
