@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "hqkit/diag.h"
+#include "hqkit/json.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -79,9 +80,13 @@ hq_status hq_statespace_select(const hq_statespace *ss, const char *const *state
 hq_status hq_statespace_partition(const hq_statespace *ss, hq_ss_axis axis, hq_statespace **out,
                                   hq_diag *d);
 
-/* Writers: numbers with %.17g (round trip). They check the model (hq_statespace_validate)
- * and report HQ_EIO when the stream fails. */
+/* Writers: numbers with the fewest of 15..17 digits that read back exactly. They check the
+ * model (hq_statespace_validate) and report HQ_EIO when the stream fails. */
 hq_status hq_statespace_write_json(const hq_statespace *ss, FILE *f, hq_diag *d);
+/* The keys of hq_statespace_write_json (n, m, p, states, inputs, outputs, A, B, C, D) into the
+ * object open in j, for documents that add their own keys (hq_linearization_write_json).
+ * Checks the model first and writes nothing when it is not valid. */
+hq_status hq_statespace_json_members(const hq_statespace *ss, hq_json *j, hq_diag *d);
 /* CSV, one entry per line: matrix,row,row_unit,col,col_unit,value (all entries, zeros too). */
 hq_status hq_statespace_write_csv(const hq_statespace *ss, FILE *f, hq_diag *d);
 /* Octave/MATLAB script: A, B, C, D, name and unit cell arrays, a commented ss(...) call. */

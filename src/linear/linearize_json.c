@@ -3,43 +3,55 @@
  * plus, per state and input column, the step, the Richardson error estimate and the flags, and
  * the operating point (the trim residual xdot0 tells how steady the point was). */
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
+#include "hqkit/json.h"
 #include "hqkit/linearize.h"
 
-static void column(FILE *f, const char *name, const char *unit, const hq_jac_column *c, int last)
+/* One column's accuracy on one line; its numbers with 6 digits (estimates, not data). */
+static void column(hq_json *j, const char *name, const char *unit, const hq_jac_column *c)
 {
-  fprintf(f, "    {\"name\": \"%s\", \"unit\": \"%s\", \"step\": %.6g, \"rel_error\": %.6g, \"kink\": %.6g, "
-             "\"inaccurate\": %s, \"kink_inside_step\": %s, \"out_of_table_range\": %s}%s\n",
-          name, unit, c->step, c->rel_err, c->kink, (c->flags & HQ_JAC_INACCURATE) ? "true" : "false",
-          (c->flags & HQ_JAC_KINK) ? "true" : "false", (c->flags & HQ_JAC_OUT_OF_RANGE) ? "true" : "false",
-          last ? "" : ",");
+  hq_json_begin_object_inline(j);
+  hq_json_key(j, "name"); hq_json_string(j, name);
+  hq_json_key(j, "unit"); hq_json_string(j, unit);
+  hq_json_key(j, "step"); hq_json_number_digits(j, c->step, 6);
+  hq_json_key(j, "rel_error"); hq_json_number_digits(j, c->rel_err, 6);
+  hq_json_key(j, "kink"); hq_json_number_digits(j, c->kink, 6);
+  hq_json_key(j, "inaccurate"); hq_json_bool(j, (c->flags & HQ_JAC_INACCURATE) != 0);
+  hq_json_key(j, "kink_inside_step"); hq_json_bool(j, (c->flags & HQ_JAC_KINK) != 0);
+  hq_json_key(j, "out_of_table_range"); hq_json_bool(j, (c->flags & HQ_JAC_OUT_OF_RANGE) != 0);
+  hq_json_end_object(j);
+}
+
+static void vector(hq_json *j, const char *key, const double *v, size_t n)
+{
+  hq_json_key(j, key);
+  hq_json_begin_array_inline(j);
+  for (size_t i = 0; i < n; i++) hq_json_number_digits(j, v[i], 17);
+  hq_json_end_array(j);
 }
 
 hq_status hq_linearization_write_json(const hq_linearization *lin, FILE *f, hq_diag *d)
 {
   const hq_statespace *ss = lin->ss;
-  char *buf = NULL;
-  size_t len = 0;
-  FILE *mem = open_memstream(&buf, &len);
-  if (!mem) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
-  hq_status st = hq_statespace_write_json(ss, mem, d);
-  fclose(mem);
-  if (st) { free(buf); return st; }
-  char *end = strrchr(buf, '}'); /* reopen the object to add the accuracy */
-  if (!end) { free(buf); return hq_diag_set(d, HQ_EINTERNAL, NULL, 0, 0, "unexpected state-space JSON"); }
-  while (end > buf && (end[-1] == '\n' || end[-1] == ' ')) end--;
-  fwrite(buf, 1, (size_t)(end - buf), f);
-  free(buf);
-  fprintf(f, ",\n  \"state_columns\": [\n");
-  for (size_t i = 0; i < ss->n; i++) column(f, ss->x[i].name, ss->x[i].unit, &lin->x_col[i], i + 1 == ss->n);
-  fprintf(f, "  ],\n  \"input_columns\": [\n");
-  for (size_t i = 0; i < ss->m; i++) column(f, ss->u[i].name, ss->u[i].unit, &lin->u_col[i], i + 1 == ss->m);
-  fprintf(f, "  ],\n  \"x0\": [");
-  for (size_t i = 0; i < ss->n; i++) fprintf(f, "%s%.17g", i ? ", " : "", lin->x0[i]);
-  fprintf(f, "],\n  \"xdot0\": [");
-  for (size_t i = 0; i < ss->n; i++) fprintf(f, "%s%.17g", i ? ", " : "", lin->xdot0[i]);
-  fprintf(f, "],\n  \"unreliable_columns\": %zu,\n  \"evaluations\": %ld\n}\n", lin->n_unreliable, lin->evaluations);
+  hq_status st = hq_statespace_validate(ss, d);
+  if (st) return st;
+  hq_json j;
+  hq_json_init(&j, f);
+  hq_json_begin_object(&j);
+  hq_statespace_json_members(ss, &j, d);
+  hq_json_key(&j, "state_columns");
+  hq_json_begin_array(&j);
+  for (size_t i = 0; i < ss->n; i++) column(&j, ss->x[i].name, ss->x[i].unit, &lin->x_col[i]);
+  hq_json_end_array(&j);
+  hq_json_key(&j, "input_columns");
+  hq_json_begin_array(&j);
+  for (size_t i = 0; i < ss->m; i++) column(&j, ss->u[i].name, ss->u[i].unit, &lin->u_col[i]);
+  hq_json_end_array(&j);
+  vector(&j, "x0", lin->x0, ss->n);
+  vector(&j, "xdot0", lin->xdot0, ss->n);
+  hq_json_key(&j, "unreliable_columns"); hq_json_int(&j, (long)lin->n_unreliable);
+  hq_json_key(&j, "evaluations"); hq_json_int(&j, lin->evaluations);
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
   return ferror(f) ? hq_diag_set(d, HQ_EIO, NULL, 0, 0, "write error") : HQ_OK;
 }

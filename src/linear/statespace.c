@@ -331,41 +331,61 @@ static hq_status stream_status(FILE *f, const char *what, hq_diag *d) {
   return HQ_OK;
 }
 
-static void json_signals(FILE *f, const char *key, const hq_ss_signal *s, size_t count) {
-  fprintf(f, "  \"%s\": [", key);
-  for (size_t i = 0; i < count; i++)
-    fprintf(f, "%s{\"name\": \"%s\", \"unit\": \"%s\"}", i ? ", " : "", s[i].name, s[i].unit);
-  fprintf(f, "],\n");
+static void json_signals(hq_json *j, const char *key, const hq_ss_signal *s, size_t count) {
+  hq_json_key(j, key);
+  hq_json_begin_array_inline(j);
+  for (size_t i = 0; i < count; i++) {
+    hq_json_begin_object(j);
+    hq_json_key(j, "name");
+    hq_json_string(j, s[i].name);
+    hq_json_key(j, "unit");
+    hq_json_string(j, s[i].unit);
+    hq_json_end_object(j);
+  }
+  hq_json_end_array(j);
 }
 
-static void json_matrix(FILE *f, const char *key, const double *a, size_t rows, size_t cols,
-                        int last) {
-  char num[40];
-  fprintf(f, "  \"%s\": [", key);
+/* An array of rows, one row per line. */
+static void json_matrix(hq_json *j, const char *key, const double *a, size_t rows, size_t cols) {
+  hq_json_key(j, key);
+  hq_json_begin_array(j);
   for (size_t i = 0; i < rows; i++) {
-    fprintf(f, "%s[", i ? ",\n    " : "\n    ");
-    for (size_t j = 0; j < cols; j++) {
-      fmt_num(num, sizeof num, a[i * cols + j]);
-      fprintf(f, "%s%s", j ? ", " : "", num);
-    }
-    fprintf(f, "]");
+    hq_json_begin_array_inline(j);
+    for (size_t k = 0; k < cols; k++) hq_json_number_digits(j, a[i * cols + k], HQ_JSON_EXACT);
+    hq_json_end_array(j);
   }
-  fprintf(f, "%s]%s\n", rows ? "\n  " : "", last ? "" : ",");
+  hq_json_end_array(j);
+}
+
+hq_status hq_statespace_json_members(const hq_statespace *ss, hq_json *j, hq_diag *d) {
+  hq_status st = hq_statespace_validate(ss, d);
+  if (st) return st;
+  hq_json_key(j, "n");
+  hq_json_int(j, (long)ss->n);
+  hq_json_key(j, "m");
+  hq_json_int(j, (long)ss->m);
+  hq_json_key(j, "p");
+  hq_json_int(j, (long)ss->p);
+  json_signals(j, "states", ss->x, ss->n);
+  json_signals(j, "inputs", ss->u, ss->m);
+  json_signals(j, "outputs", ss->y, ss->p);
+  json_matrix(j, "A", ss->A, ss->n, ss->n);
+  json_matrix(j, "B", ss->B, ss->n, ss->m);
+  json_matrix(j, "C", ss->C, ss->p, ss->n);
+  json_matrix(j, "D", ss->D, ss->p, ss->m);
+  return HQ_OK;
 }
 
 hq_status hq_statespace_write_json(const hq_statespace *ss, FILE *f, hq_diag *d) {
   hq_status st = hq_statespace_validate(ss, d);
   if (st) return st;
   if (!f) return hq_diag_set(d, HQ_EINTERNAL, NULL, 0, 0, "write_json: NULL stream");
-  fprintf(f, "{\n  \"n\": %zu,\n  \"m\": %zu,\n  \"p\": %zu,\n", ss->n, ss->m, ss->p);
-  json_signals(f, "states", ss->x, ss->n);
-  json_signals(f, "inputs", ss->u, ss->m);
-  json_signals(f, "outputs", ss->y, ss->p);
-  json_matrix(f, "A", ss->A, ss->n, ss->n, 0);
-  json_matrix(f, "B", ss->B, ss->n, ss->m, 0);
-  json_matrix(f, "C", ss->C, ss->p, ss->n, 0);
-  json_matrix(f, "D", ss->D, ss->p, ss->m, 1);
-  fprintf(f, "}\n");
+  hq_json j;
+  hq_json_init(&j, f);
+  hq_json_begin_object(&j);
+  hq_statespace_json_members(ss, &j, d);
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
   return stream_status(f, "JSON", d);
 }
 
