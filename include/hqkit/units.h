@@ -41,8 +41,9 @@ typedef struct { double scale, offset; hq_dim dim; } hq_unit;
 
 /* Parse a unit expression: names joined by '*' or '/', each with an optional integer
  * power '^n' (e.g. "slug*ft^2", "kg/m^3", "deg/s", "lbf", "kt", "1/s").
- * Known names: m cm mm km ft in nmi mi; kg g slug lbm t; s min h; K degR degC degF;
- * rad deg; N kN lbf kgf; Pa hPa kPa psf psi atm; kt (knot), mph, fpm; percent (%, 0.01).
+ * Known names: m cm mm km ft in nmi mi; kg g slug lbm t; s ms min h; K degR degC degF;
+ * rad deg; Hz (cycles/s: 2 pi rad/s, as angle is a dimension); N kN lbf kgf; Pa hPa kPa psf psi
+ * atm; kt (knot), mph, fpm; percent (%, 0.01).
  * On error returns HQ_EINPUT and sets *err_offset to the 0-based offset of the bad token. */
 hq_status hq_unit_parse(const char *text, hq_unit *unit, int *err_offset, char *err, size_t errlen);
 

@@ -1,14 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* hqkit level CRITERION ...: evaluate one MIL-F-8785C criterion from given modal parameters and
- * print the value, the limits per Level, the Level and the rule that decided.
- * The small command-line helpers are static here until the shared cli.c exists. */
+ * print the value, the limits per Level, the Level and the rule that decided. */
 #include "cli/cli.h"
 #include "hqkit/criteria.h"
+#include "hqkit/json.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
@@ -28,82 +26,79 @@ static const char level_help[] =
   "  --json          print one JSON object (keys: criterion, class, category, level, value,\n"
   "                  limits, terms, rule, note, source)\n"
   "  -h, --help      this text\n"
-  "Values take an optional unit; a bare number is in the unit shown.\n"
-  "  frequencies: rad/s (default), 1/s, deg/s, Hz (cycles/s, times 2 pi)\n"
-  "  times: s (default), ms, min      n/alpha: g/rad (default), g/deg\n"
+  "Dimensional values carry their unit (a bare number is a usage error); damping ratios and\n"
+  "--phi-beta are plain numbers.\n"
+  "  frequencies: rad/s, deg/s, 1/s, Hz (cycles/s, times 2 pi)\n"
+  "  times: s, ms, min      n/alpha: g/rad, g/deg\n"
   "\n"
   "Criteria:\n"
   "  short-period     --zeta Z --category K\n"
   "                   short-period damping ratio, Table IV\n"
-  "  cap              --wn W --n-alpha N --class C --category K\n"
+  "  cap              --wn RATE --n-alpha N/ANGLE --class C --category K\n"
   "                   CAP = wn_sp^2/(n/alpha) with the Cat A wn_sp floors and the Cat C boxes,\n"
   "                   Figures 1-3\n"
-  "  phugoid          --zeta Z --wn W\n"
+  "  phugoid          --zeta Z --wn RATE\n"
   "                   phugoid damping; time to double >= 55 s for Level 3, 3.2.1.2\n"
-  "  roll-mode        --tau T --class C --category K\n"
-  "                   roll-mode time constant, Table VII (negative T: divergent)\n"
-  "  spiral           (--t2 T | --stable) --category K\n"
+  "  roll-mode        --tau TIME --class C --category K\n"
+  "                   roll-mode time constant, Table VII (negative TIME: divergent)\n"
+  "  spiral           (--t2 TIME | --stable) --category K\n"
   "                   spiral time to double bank, Table VIII\n"
-  "  roll-spiral      --zeta-wn X --category K\n"
+  "  roll-spiral      --zeta-wn RATE --category K\n"
   "                   coupled roll-spiral oscillation zeta*wn (rad/s), 3.3.1.4\n"
-  "  dutch-roll       --wn W --zeta Z --class C --category K [--phi-beta R] [--co-ga]\n"
+  "  dutch-roll       --wn RATE --zeta Z --class C --category K [--phi-beta R] [--co-ga]\n"
   "                   [--waive-wn-min]\n"
   "                   Dutch roll, Table VI: zeta_req = max(zeta_min, (zeta*wn)_min/wn), at most\n"
   "                   0.7 for Class III; --phi-beta R = |phi/beta|_d (same angle units) applies\n"
   "                   the roll-sideslip coupling increment when wn^2 R > 20; --co-ga: Cat A phase\n"
   "                   CO or GA (implied by --phase CO/GA); --waive-wn-min: Class III exception\n"
   "                   from the wn_d minimum (needs procuring-activity approval; default: applied)\n"
-  "  roll-performance --time T --class C --category K [--speed-range L|M|H]\n"
+  "  roll-performance --time TIME --class C --category K [--speed-range L|M|H]\n"
   "                   time to the Table IX bank-angle change: Class I, II Table IXa (angle by\n"
   "                   Class and Category), Class III Table IXf (30 deg; --speed-range needed)\n"
   "\n"
   "Example: hqkit level dutch-roll --wn 0.43rad/s --zeta 0.2 --class III --category C\n";
 
-/* ---- small helpers (static until cli.c provides the shared ones) ---- */
-
-static int level_usage(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int level_usage(const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  fprintf(stderr, "hqkit level: ");
-  vfprintf(stderr, fmt, ap);
-  fprintf(stderr, "\n(see hqkit level --help)\n");
-  va_end(ap);
-  return HQ_EUSAGE;
-}
-
-static int level_is_help(const char *arg)
-{
-  return strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0;
-}
+#define level_usage(...) hq_cli_usage_error("level", __VA_ARGS__)
 
 typedef enum { Q_NONE, Q_RATE, Q_TIME, Q_NALPHA } qkind;
 
-static const struct { qkind kind; const char *unit; double scale; } level_units[] = {
-  {Q_RATE, "rad/s", 1.0}, {Q_RATE, "1/s", 1.0}, {Q_RATE, "/s", 1.0},
-  {Q_RATE, "deg/s", 0.017453292519943295}, {Q_RATE, "Hz", 6.283185307179586},
-  {Q_TIME, "s", 1.0}, {Q_TIME, "ms", 1e-3}, {Q_TIME, "min", 60.0},
-  {Q_NALPHA, "g/rad", 1.0}, {Q_NALPHA, "g/deg", 57.29577951308232},
+/* What each kind of value takes, for the usage message, and an example. */
+static const struct { const char *takes, *example; } q_text[] = {
+  {"a plain number (it is dimensionless)", "0.2"},
+  {"a frequency with its unit: rad/s, deg/s, 1/s or Hz", "0.43rad/s"},
+  {"a time with its unit: s, ms or min", "1.2s"},
+  {"a load factor per angle with its unit: g/rad or g/deg", "2.7g/rad"},
 };
 
-/* "0.43", "0.43rad/s", "0.43 rad/s" -> SI. Returns 0, or prints a usage message and returns 1. */
+#define HQ_DIM_PER_ANGLE ((hq_dim){0, 0, 0, 0, -1})
+
+/* text -> SI through the units parser: "0.43rad/s", "0.43 rad/s"; a bare number only for a
+ * dimensionless kind. Returns 0, or prints a usage message naming opt and the unit it takes. */
 static int level_quantity(const char *opt, const char *text, qkind kind, double *si)
 {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || !isfinite(v))
-    return level_usage("%s: expected a number, got \"%s\"", opt, text), 1;
-  while (*end == ' ') end++;
-  if (*end == '\0') { *si = v; return 0; }
-  for (size_t i = 0; i < sizeof level_units / sizeof level_units[0]; i++)
-    if (level_units[i].kind == kind && strcmp(end, level_units[i].unit) == 0) {
-      *si = v * level_units[i].scale;
-      return 0;
-    }
-  static const char *const want[] = {"no unit", "rad/s, 1/s, deg/s or Hz", "s, ms or min",
-                                     "g/rad or g/deg"};
-  return level_usage("%s: unknown unit \"%s\" in \"%s\" (expected %s)", opt, end, text, want[kind]), 1;
+  char err[300], other[300], buf[128];
+  const char *parsed = text;
+  int off = 0;
+  hq_status s;
+  switch (kind) {
+  case Q_RATE:   /* a damping zeta*wn is as much 1/s as rad/s: both are taken */
+    s = hq_quantity_parse(text, HQ_DIM_RATE, 1, si, &off, err, sizeof err);
+    if (s && hq_quantity_parse(text, HQ_DIM_FREQUENCY, 1, si, &off, other, sizeof other) == HQ_OK) s = HQ_OK;
+    break;
+  case Q_TIME: s = hq_quantity_parse(text, HQ_DIM_TIME, 1, si, &off, err, sizeof err); break;
+  case Q_NALPHA: {
+    /* a load factor in g is a plain number, and "g" alone is the gram: "2.7g/rad" is 2.7 1/rad */
+    const char *g = strstr(text, "g/");
+    if (g && snprintf(buf, sizeof buf, "%.*s 1%s", (int)(g - text), text, g + 1) < (int)sizeof buf) parsed = buf;
+    s = hq_quantity_parse(parsed, HQ_DIM_PER_ANGLE, 1, si, &off, err, sizeof err);
+    break;
+  }
+  default: s = hq_quantity_parse(text, HQ_DIM_NONE, 1, si, &off, err, sizeof err); break;
+  }
+  if (!s) return 0;
+  level_usage("%s %s: %s; %s takes %s, e.g. %s %s", opt, text, err, opt, q_text[kind].takes, opt,
+              q_text[kind].example);
+  return 1;
 }
 
 /* Options of the command; which ones a criterion takes is in level_criteria. */
@@ -235,74 +230,63 @@ static void print_text(const hq_level_result *r, const level_args *a)
   printf("source:    %s\n", r->source);
 }
 
-static void json_string(const char *s)
+static void json_three(hq_json *j, const char *key, const double v[3])
 {
-  putchar('"');
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') printf("\\%c", c);
-    else if (c < 0x20) printf("\\u%04x", c);
-    else putchar(c);
-  }
-  putchar('"');
-}
-
-static void json_number(double v)
-{
-  if (isfinite(v)) printf("%.10g", v);
-  else printf("null");
+  hq_json_key(j, key);
+  hq_json_begin_array(j);
+  for (int lv = 0; lv < 3; lv++) hq_json_number(j, v[lv]);
+  hq_json_end_array(j);
 }
 
 static void print_json(const hq_level_result *r, const level_args *a)
 {
-  printf("{\"criterion\":");
-  json_string(r->criterion);
-  printf(",\"class\":");
-  if (a->seen & O_CLASS) json_string(hq_criteria_class_name(a->cls));
-  else printf("null");
-  printf(",\"category\":");
-  if (a->cat_seen) json_string(hq_criteria_category_name(a->cat));
-  else printf("null");
-  printf(",\"level\":%d,\"value\":", r->level);
-  json_number(r->value);
-  printf(",\"limits\":[");
+  hq_json j;
+  hq_json_init(&j, stdout);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "criterion"); hq_json_string(&j, r->criterion);
+  hq_json_key(&j, "class"); hq_json_string(&j, a->seen & O_CLASS ? hq_criteria_class_name(a->cls) : NULL);
+  hq_json_key(&j, "category"); hq_json_string(&j, a->cat_seen ? hq_criteria_category_name(a->cat) : NULL);
+  hq_json_key(&j, "level"); hq_json_int(&j, r->level);
+  hq_json_key(&j, "value"); hq_json_number(&j, r->value);
+  hq_json_key(&j, "limits");
+  hq_json_begin_array(&j);
   for (int lv = 0; lv < 3; lv++) {
-    printf("%s{\"level\":%d,\"min\":", lv ? "," : "", lv + 1);
-    json_number(r->min[lv]);
-    printf(",\"max\":");
-    json_number(r->max[lv]);
-    printf("}");
+    hq_json_begin_object(&j);
+    hq_json_key(&j, "level"); hq_json_int(&j, lv + 1);
+    hq_json_key(&j, "min"); hq_json_number(&j, r->min[lv]);
+    hq_json_key(&j, "max"); hq_json_number(&j, r->max[lv]);
+    hq_json_end_object(&j);
   }
-  printf("],\"terms\":[");
+  hq_json_end_array(&j);
+  hq_json_key(&j, "terms");
+  hq_json_begin_array(&j);
   for (int i = 0; i < r->nterms; i++) {
     const hq_level_term *t = &r->term[i];
-    printf("%s{\"name\":", i ? "," : "");
-    json_string(t->name);
-    printf(",\"unit\":");
-    json_string(t->unit);
-    printf(",\"value\":");
-    json_number(t->value);
-    printf(",\"strict\":%s,\"level\":%d,\"min\":[", t->strict ? "true" : "false", t->level);
-    for (int lv = 0; lv < 3; lv++) { if (lv) putchar(','); json_number(t->min[lv]); }
-    printf("],\"max\":[");
-    for (int lv = 0; lv < 3; lv++) { if (lv) putchar(','); json_number(t->max[lv]); }
-    printf("]}");
+    hq_json_begin_object(&j);
+    hq_json_key(&j, "name"); hq_json_string(&j, t->name);
+    hq_json_key(&j, "unit"); hq_json_string(&j, t->unit);
+    hq_json_key(&j, "value"); hq_json_number(&j, t->value);
+    hq_json_key(&j, "strict"); hq_json_bool(&j, t->strict);
+    hq_json_key(&j, "level"); hq_json_int(&j, t->level);
+    json_three(&j, "min", t->min);
+    json_three(&j, "max", t->max);
+    hq_json_end_object(&j);
   }
-  printf("],\"rule\":");
-  json_string(r->rule);
-  printf(",\"note\":");
-  json_string(r->note);
-  printf(",\"source\":");
-  json_string(r->source);
-  printf("}\n");
+  hq_json_end_array(&j);
+  hq_json_key(&j, "rule"); hq_json_string(&j, r->rule);
+  hq_json_key(&j, "note"); hq_json_string(&j, r->note);
+  hq_json_key(&j, "source"); hq_json_string(&j, r->source);
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
 }
 
 /* ---- the command ---- */
 
-int hq_cmd_level(int argc, char **argv)
+/* Parse argv into the criterion's index *c and a. 0, -1 after printing help, or an exit code. */
+static int level_parse(int argc, char **argv, int *crit, level_args *a)
 {
   if (argc < 2) return level_usage("missing CRITERION");
-  if (level_is_help(argv[1])) { fputs(level_help, stdout); return 0; }
+  if (hq_cli_is_help(argv[1])) { fputs(level_help, stdout); return -1; }
   int c = -1;
   for (size_t i = 0; i < sizeof level_criteria / sizeof level_criteria[0]; i++)
     if (strcmp(argv[1], level_criteria[i].name) == 0) c = (int)i;
@@ -310,13 +294,12 @@ int hq_cmd_level(int argc, char **argv)
     return level_usage("unknown criterion \"%s\" (expected short-period, cap, phugoid, roll-mode, "
                        "spiral, roll-spiral, dutch-roll or roll-performance)", argv[1]);
 
-  level_args a;
-  memset(&a, 0, sizeof a);
-  a.phi_beta = NAN;
+  memset(a, 0, sizeof *a);
+  a->phi_beta = NAN;
   for (int i = 2; i < argc; i++) {
     const char *arg = argv[i];
-    if (level_is_help(arg)) { fputs(level_help, stdout); return 0; }
-    if (strcmp(arg, "--json") == 0) { a.json = 1; continue; }
+    if (hq_cli_is_help(arg)) { fputs(level_help, stdout); return -1; }
+    if (strcmp(arg, "--json") == 0) { a->json = 1; continue; }
     const char *eq = strchr(arg, '=');
     size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
     int o = -1;
@@ -326,50 +309,55 @@ int hq_cmd_level(int argc, char **argv)
     unsigned bit = level_opts[o].bit;
     if (!((level_criteria[c].required | level_criteria[c].optional) & bit))
       return level_usage("%s does not apply to %s", level_opts[o].name, level_criteria[c].name);
-    if ((a.seen & bit) && bit != O_CATEGORY)
+    if ((a->seen & bit) && bit != O_CATEGORY)
       return level_usage("%s given twice", level_opts[o].name);
-    a.seen |= bit;
+    a->seen |= bit;
     if (!level_opts[o].takes_value) {
       if (eq) return level_usage("%s takes no value", level_opts[o].name);
-      if (bit == O_STABLE) a.t2 = INFINITY;
-      if (bit == O_COGA) a.co_ga = 1;
+      if (bit == O_STABLE) a->t2 = INFINITY;
+      if (bit == O_COGA) a->co_ga = 1;
       continue;
     }
     const char *val = eq ? eq + 1 : (i + 1 < argc ? argv[++i] : NULL);
     if (!val) return level_usage("%s needs a value", level_opts[o].name);
-    if (level_set(&a, o, val)) return HQ_EUSAGE;
+    if (level_set(a, o, val)) return HQ_EUSAGE;
   }
-  unsigned missing = level_criteria[c].required & ~a.seen;
+  unsigned missing = level_criteria[c].required & ~a->seen;
   if (missing)
     for (size_t k = 0; k < sizeof level_opts / sizeof level_opts[0]; k++)
       if (missing & level_opts[k].bit)
         return level_usage("%s needs %s", level_criteria[c].name,
                            level_opts[k].bit == O_CATEGORY ? "--category (or --phase)" : level_opts[k].name);
+  *crit = c;
+  return 0;
+}
 
-  hq_level_result r;
+/* Evaluate criterion c on a into *r; 0 or an exit code after a message. */
+static int level_evaluate(int c, const level_args *a, hq_level_result *r)
+{
   hq_diag d;
   hq_diag_clear(&d);
   hq_status s = HQ_OK;
   switch (level_criteria[c].id) {
-  case C_SP: s = hq_criteria_short_period_damping(a.zeta, a.cat, &r, &d); break;
-  case C_CAP: s = hq_criteria_cap(a.wn, a.n_alpha, a.cls, a.cat, &r, &d); break;
-  case C_PHUGOID: s = hq_criteria_phugoid(a.zeta, a.wn, &r, &d); break;
-  case C_ROLL: s = hq_criteria_roll_mode(a.tau, a.cls, a.cat, &r, &d); break;
+  case C_SP: s = hq_criteria_short_period_damping(a->zeta, a->cat, r, &d); break;
+  case C_CAP: s = hq_criteria_cap(a->wn, a->n_alpha, a->cls, a->cat, r, &d); break;
+  case C_PHUGOID: s = hq_criteria_phugoid(a->zeta, a->wn, r, &d); break;
+  case C_ROLL: s = hq_criteria_roll_mode(a->tau, a->cls, a->cat, r, &d); break;
   case C_SPIRAL:
-    if (!(a.seen & (O_T2 | O_STABLE))) return level_usage("spiral needs --t2 or --stable");
-    if ((a.seen & O_T2) && (a.seen & O_STABLE)) return level_usage("spiral takes --t2 or --stable, not both");
-    s = hq_criteria_spiral(a.t2, (a.seen & O_STABLE) != 0, a.cat, &r, &d);
+    if (!(a->seen & (O_T2 | O_STABLE))) return level_usage("spiral needs --t2 or --stable");
+    if ((a->seen & O_T2) && (a->seen & O_STABLE)) return level_usage("spiral takes --t2 or --stable, not both");
+    s = hq_criteria_spiral(a->t2, (a->seen & O_STABLE) != 0, a->cat, r, &d);
     break;
-  case C_RS: s = hq_criteria_roll_spiral(a.zeta_wn, a.cat, &r, &d); break;
+  case C_RS: s = hq_criteria_roll_spiral(a->zeta_wn, a->cat, r, &d); break;
   case C_DR: {
-    hq_dutch_roll_options opt = {a.co_ga, (a.seen & O_WAIVE) != 0};
-    s = hq_criteria_dutch_roll(a.wn, a.zeta, a.phi_beta, a.cls, a.cat, &opt, &r, &d);
+    hq_dutch_roll_options opt = {a->co_ga, (a->seen & O_WAIVE) != 0};
+    s = hq_criteria_dutch_roll(a->wn, a->zeta, a->phi_beta, a->cls, a->cat, &opt, r, &d);
     break;
   }
   case C_RP:
-    if (a.cls == HQ_CLASS_III && !(a.seen & O_SPEED))
+    if (a->cls == HQ_CLASS_III && !(a->seen & O_SPEED))
       return level_usage("roll-performance for Class III needs --speed-range L, M or H");
-    s = hq_criteria_roll_performance(a.time, a.speed, a.cls, a.cat, &r, &d);
+    s = hq_criteria_roll_performance(a->time, a->speed, a->cls, a->cat, r, &d);
     break;
   }
   /* Every input of this command is a command-line argument: bad values are usage errors. */
@@ -378,6 +366,17 @@ int hq_cmd_level(int argc, char **argv)
     fprintf(stderr, "hqkit level: %s: %s\n", hq_status_name(s), d.message);
     return s;
   }
+  return 0;
+}
+
+int hq_cmd_level(int argc, char **argv)
+{
+  int c = -1;
+  level_args a;
+  hq_level_result r;
+  int rc = level_parse(argc, argv, &c, &a);
+  if (rc) return rc < 0 ? 0 : rc;
+  if ((rc = level_evaluate(c, &a, &r))) return rc;
   if (a.json) print_json(&r, &a);
   else print_text(&r, &a);
   return 0;

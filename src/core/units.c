@@ -47,6 +47,7 @@ static const unit_def UNITS[] = {
   {"t", 1000.0, 0, {0, 1, 0, 0, 0}},             /* metric ton, exact */
   /* time */
   {"s", 1.0, 0, {0, 0, 1, 0, 0}},
+  {"ms", 0.001, 0, {0, 0, 1, 0, 0}},
   {"min", 60.0, 0, {0, 0, 1, 0, 0}},
   {"h", 3600.0, 0, {0, 0, 1, 0, 0}},
   /* temperature; degC and degF are absolute readings (offset), SP 811 B.9 footnotes */
@@ -57,6 +58,8 @@ static const unit_def UNITS[] = {
   /* angle */
   {"rad", 1.0, 0, {0, 0, 0, 0, 1}},
   {"deg", PI / 180.0, 0, {0, 0, 0, 0, 1}},       /* exact */
+  /* cycles per second: angles are a dimension here, so a frequency in Hz is 2 pi rad/s */
+  {"Hz", 2.0 * PI, 0, {0, 0, -1, 0, 1}},
   /* force */
   {"N", 1.0, 0, {1, 1, -2, 0, 0}},
   {"kN", 1000.0, 0, {1, 1, -2, 0, 0}},

@@ -42,5 +42,9 @@ expect 0 "" -- "$hq" sim $F16 --tas 502ft/s --cg 0.30 --input rudder:doublet,amp
 expect 0 "damping ratio zeta" -- "$hq" logdec "$tmp/dr.csv" --signal beta --from 5s
 expect 1 "" -- "$hq" logdec "$tmp/dr.csv" --signal nosuch
 expect 2 "th_badcell.csv:" -- "$hq" logdec tests/signal/data/th_badcell.csv --signal beta
+expect 0 "level:     2" -- "$hq" level dutch-roll --wn 0.43rad/s --zeta 0.2 --class III --category C
+expect 1 "level: --wn 0.43: missing unit.*--wn takes a frequency with its unit" -- "$hq" level dutch-roll --wn 0.43 --zeta 0.2 --class III --category C
+expect 1 "--tau takes a time with its unit" -- "$hq" level roll-mode --tau 0.5 --class IV --category A
+expect 0 '"value": null,' -- "$hq" level phugoid --zeta 0.1 --wn 0.1rad/s --json
 echo "check_cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -199,6 +199,10 @@ int main(void)
   CHECK(hq_unit_parse(NULL, &u, &off, err, sizeof err) == HQ_EINPUT);
 
   /* NULL err/err_offset are allowed */
+  /* ms; Hz is cycles per second, an angular rate of 2 pi rad/s */
+  CHECK(hq_quantity_parse("500ms", HQ_DIM_TIME, 1, &v, NULL, NULL, 0) == HQ_OK && fabs(v - 0.5) < 1e-15);
+  CHECK(hq_quantity_parse("0.5 Hz", HQ_DIM_RATE, 1, &v, NULL, NULL, 0) == HQ_OK && fabs(v - M_PI) < 1e-15);
+  CHECK(hq_quantity_parse("1Hz", HQ_DIM_FREQUENCY, 1, &v, NULL, NULL, 0) == HQ_EINPUT);
   CHECK(hq_quantity_parse("5", HQ_DIM_ANGLE, 1, &v, NULL, NULL, 0) == HQ_EINPUT);
   CHECK_DONE();
 }
