@@ -112,6 +112,9 @@ void hq_avl_free(hq_avl *g);
 
 /* Index of a control variable by name (case-insensitive), -1 if absent. */
 int hq_avl_control_index(const hq_avl *g, const char *name);
+/* Index of a variable a deflection vector is indexed by: a control (as hq_avl_control_index),
+ * else ncontrol + k for design variable k (exact name); -1 if neither. */
+int hq_avl_variable_index(const hq_avl *g, const char *name);
 
 #ifdef __cplusplus
 }

@@ -158,6 +158,10 @@ void hq_vlm_candidate(const hq_vlm_region *rg, const double *parts, int s0, int 
  * ground (iZsym) images are neglected. Independent of Mach. Allocation-free.
  * Errors: HQ_EINPUT (about not finite). */
 hq_status hq_vlm_apparent_mass(const hq_vlm *v, const double about[3], double M[6][6], hq_diag *d);
+/* The same for a geometry without a lattice at hand: one is built with options o (NULL: the
+ * defaults) and freed. Errors: those of hq_vlm_alloc and hq_vlm_apparent_mass. */
+hq_status hq_vlm_apparent_mass_of(const hq_avl *g, const hq_vlm_options *o, const double about[3], double M[6][6],
+                                  hq_diag *d);
 
 /* M[i][j] with round-off below 1e-12 sqrt(M[i][i] M[j][j]) (the bound of a positive semi-definite
  * matrix) set to 0, as written and printed. */

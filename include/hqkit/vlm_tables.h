@@ -110,6 +110,8 @@ hq_status hq_vlm_tables_write(const hq_vlm_tables *t, const char *dir, const hq_
 
 /* Whether table (var, coef) is written (some entry above HQ_VLMT_SKIP). */
 int hq_vlm_tables_written(const hq_vlm_tables *t, int var, int coef);
+/* How many tables hq_vlm_tables_write writes as CSV files. */
+int hq_vlm_tables_count_written(const hq_vlm_tables *t);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,8 @@
 #include "cli.h"
 #include "commands.h"
 #include "hqkit/apparent_mass_key.h"
+#include "hqkit/json.h"
+#include "hqkit/util.h"
 #include "hqkit/vlm.h"
 #include "hqkit/vlm_tables.h"
 
@@ -82,15 +84,11 @@ enum { NSHOWN = sizeof shown / sizeof *shown };
 
 static double scale_of(int j) { return j >= HQ_VLM_D_NBASE ? 1.0 / RAD2DEG : 1.0; }
 
-/* Apparent mass about ref: diagonal, then the couplings that are not zero (text or JSON). */
-static void print_apparent_mass(const double ref[3], const double M[6][6], int json)
+/* Calls f(key, value) for the apparent mass about ref: the diagonal, then the couplings that
+ * are not zero. Returns the number of couplings. */
+static int each_apparent_mass(const double M[6][6], void (*f)(void *ctx, int coupling, const char *key, double x),
+                              void *ctx)
 {
-  if (json)
-    printf(",\n \"apparent_mass\": {\"about\": [%.10g, %.10g, %.10g], \"units\": \"L^3, L^4, L^5 (file length unit)\"",
-           ref[0], ref[1], ref[2]);
-  else
-    printf("\napparent mass per unit air density about ref (%.5g, %.5g, %.5g), L^3, L^4, L^5 (file length unit)\n"
-           "  diagonal: ", ref[0], ref[1], ref[2]);
   int ncoupled = 0;
   for (int pass = 0; pass < 2; pass++)
     for (int k = 0;; k++) {
@@ -99,15 +97,33 @@ static void print_apparent_mass(const double ref[3], const double M[6][6], int j
       if (!key) break;
       double x = hq_vlm_apparent_mass_entry(M, i, j);
       if ((i == j) != (pass == 0) || (i != j && x == 0)) continue;
-      if (json) printf(", \"%s\": %.10g", key, x);
-      else {
-        if (pass == 1 && !ncoupled) printf("\n  couplings:");
-        printf(" %s %.6g", key, x);
-      }
+      f(ctx, pass, key, x);
       ncoupled += pass;
     }
-  if (json) printf("}");
-  else printf("%s\n", ncoupled ? "" : "\n  couplings: none");
+  return ncoupled;
+}
+
+static void text_entry(void *ctx, int coupling, const char *key, double x)
+{
+  int *ncoupled = ctx;
+  if (coupling && !(*ncoupled)++) printf("\n  couplings:");
+  printf(" %s %.6g", key, x);
+}
+
+static void json_entry(void *ctx, int coupling, const char *key, double x)
+{
+  (void)coupling;
+  hq_json_key(ctx, key);
+  hq_json_number(ctx, x);
+}
+
+static void print_apparent_mass_text(const double ref[3], const double M[6][6])
+{
+  printf("\napparent mass per unit air density about ref (%.5g, %.5g, %.5g), L^3, L^4, L^5 (file length unit)\n"
+         "  diagonal: ", ref[0], ref[1], ref[2]);
+  int ncoupled = 0;
+  each_apparent_mass(M, text_entry, &ncoupled);
+  printf("%s\n", ncoupled ? "" : "\n  couplings: none");
 }
 
 static void print_text(const char *path, const hq_avl *g, const hq_vlm *v, const hq_vlm_cond *c,
@@ -138,7 +154,7 @@ static void print_text(const char *path, const hq_avl *g, const hq_vlm *v, const
     for (int k = 0; k < NSHOWN; k++) printf(" %10.6f", r->dc[j * HQ_VLM_NCOEF + shown[k]] * scale_of(j));
     printf("\n");
   }
-  print_apparent_mass(c->xyzref, M, 0);
+  print_apparent_mass_text(c->xyzref, M);
   if (loading) {
     printf("\nspanwise loading\n%5s %4s %4s %12s %12s %12s %12s %12s\n", "strip", "surf", "dup", "y", "z",
            "chord", "c*cl/Cref", "cl");
@@ -150,54 +166,80 @@ static void print_text(const char *path, const hq_avl *g, const hq_vlm *v, const
   }
 }
 
-static void json_string(const char *s)
+static void json_ref(hq_json *j, const char *key, const double ref[3])
 {
-  putchar('"');
-  for (; *s; s++) {
-    if (*s == '"' || *s == '\\') printf("\\%c", *s);
-    else if ((unsigned char)*s < 0x20) printf("\\u%04x", *s);
-    else putchar(*s);
+  hq_json_key(j, key);
+  hq_json_begin_array_inline(j);
+  for (int k = 0; k < 3; k++) hq_json_number(j, ref[k]);
+  hq_json_end_array(j);
+}
+
+/* {"CL": .., "CD": .., ...} on one line, each scaled by scale */
+static void json_coefficients(hq_json *j, const double *c, double scale)
+{
+  hq_json_begin_object_inline(j);
+  for (int k = 0; k < HQ_VLM_NCOEF; k++) {
+    hq_json_key(j, hq_vlm_coef_name(k));
+    hq_json_number(j, c[k] * scale);
   }
-  putchar('"');
+  hq_json_end_object(j);
 }
 
 static void print_json(const char *path, const hq_avl *g, const hq_vlm *v, const hq_vlm_cond *c,
                        const hq_vlm_result *r, const double M[6][6], int loading)
 {
-  printf("{\"file\": ");
-  json_string(path);
-  printf(", \"title\": ");
-  json_string(g->title);
-  printf(", \"nvortex\": %d, \"bodies_skipped\": %d,\n", hq_vlm_n_vortex(v), g->nbody_skipped);
-  printf(" \"condition\": {\"alpha_deg\": %.10g, \"beta_deg\": %.10g, \"mach\": %.10g, \"ref\": [%.10g, %.10g, %.10g]},\n",
-         c->alpha * RAD2DEG, c->beta * RAD2DEG, g->mach, c->xyzref[0], c->xyzref[1], c->xyzref[2]);
-  printf(" \"coefficients\": {");
-  for (int k = 0; k < HQ_VLM_NCOEF; k++)
-    printf("%s\"%s\": %.10g", k ? ", " : "", hq_vlm_coef_name(k), r->c[k]);
-  printf("},\n \"e\": %.10g, \"xnp\": %.10g,\n", r->e, r->xnp);
-  printf(" \"derivative_units\": \"per rad for alpha, beta, p, q, r; per deg for controls and design variables\",\n");
-  printf(" \"derivatives\": {");
-  for (int j = 0; j < r->nvar; j++) {
-    printf("%s\n  ", j ? "," : "");
-    json_string(hq_vlm_var_name(v, j));
-    printf(": {");
-    for (int k = 0; k < HQ_VLM_NCOEF; k++)
-      printf("%s\"%s\": %.10g", k ? ", " : "", hq_vlm_coef_name(k), r->dc[j * HQ_VLM_NCOEF + k] * scale_of(j));
-    printf("}");
+  hq_json j;
+  hq_json_init(&j, stdout);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "file"); hq_json_string(&j, path);
+  hq_json_key(&j, "title"); hq_json_string(&j, g->title);
+  hq_json_key(&j, "nvortex"); hq_json_int(&j, hq_vlm_n_vortex(v));
+  hq_json_key(&j, "bodies_skipped"); hq_json_int(&j, g->nbody_skipped);
+  hq_json_key(&j, "condition");
+  hq_json_begin_object_inline(&j);
+  hq_json_key(&j, "alpha_deg"); hq_json_number(&j, c->alpha * RAD2DEG);
+  hq_json_key(&j, "beta_deg"); hq_json_number(&j, c->beta * RAD2DEG);
+  hq_json_key(&j, "mach"); hq_json_number(&j, g->mach);
+  json_ref(&j, "ref", c->xyzref);
+  hq_json_end_object(&j);
+  hq_json_key(&j, "coefficients");
+  json_coefficients(&j, r->c, 1.0);
+  hq_json_key(&j, "e"); hq_json_number(&j, r->e);
+  hq_json_key(&j, "xnp"); hq_json_number(&j, r->xnp);
+  hq_json_key(&j, "derivative_units");
+  hq_json_string(&j, "per rad for alpha, beta, p, q, r; per deg for controls and design variables");
+  hq_json_key(&j, "derivatives");
+  hq_json_begin_object(&j);
+  for (int k = 0; k < r->nvar; k++) {
+    hq_json_key(&j, hq_vlm_var_name(v, k));
+    json_coefficients(&j, r->dc + k * HQ_VLM_NCOEF, scale_of(k));
   }
-  printf("}");
-  print_apparent_mass(c->xyzref, M, 1);
+  hq_json_end_object(&j);
+  hq_json_key(&j, "apparent_mass");
+  hq_json_begin_object_inline(&j);
+  json_ref(&j, "about", c->xyzref);
+  hq_json_key(&j, "units"); hq_json_string(&j, "L^3, L^4, L^5 (file length unit)");
+  each_apparent_mass(M, json_entry, &j);
+  hq_json_end_object(&j);
   if (loading) {
-    printf(",\n \"loading\": [");
-    for (int s = 0; s < r->nstrip; s++) {
-      const hq_vlm_strip *t = &r->strip[s];
-      printf("%s\n  {\"surface\": %d, \"dup\": %d, \"y\": %.10g, \"z\": %.10g, \"chord\": %.10g, "
-             "\"ccl_cref\": %.10g, \"cl\": %.10g}", s ? "," : "", t->surface, t->dup, t->xyz[1], t->xyz[2],
-             t->chord, t->ccl_cref, t->cl);
+    hq_json_key(&j, "loading");
+    hq_json_begin_array(&j);
+    for (int k = 0; k < r->nstrip; k++) {
+      const hq_vlm_strip *t = &r->strip[k];
+      hq_json_begin_object_inline(&j);
+      hq_json_key(&j, "surface"); hq_json_int(&j, t->surface);
+      hq_json_key(&j, "dup"); hq_json_int(&j, t->dup);
+      hq_json_key(&j, "y"); hq_json_number(&j, t->xyz[1]);
+      hq_json_key(&j, "z"); hq_json_number(&j, t->xyz[2]);
+      hq_json_key(&j, "chord"); hq_json_number(&j, t->chord);
+      hq_json_key(&j, "ccl_cref"); hq_json_number(&j, t->ccl_cref);
+      hq_json_key(&j, "cl"); hq_json_number(&j, t->cl);
+      hq_json_end_object(&j);
     }
-    printf("]");
+    hq_json_end_array(&j);
   }
-  printf("}\n");
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
 }
 
 static int parse_ref(const char *text, double ref[3])
@@ -214,15 +256,6 @@ static int parse_ref(const char *text, double ref[3])
     }
   }
   return *p ? -1 : 0;
-}
-
-static const char *base_name(const char *path)
-{
-  size_t n = strlen(path);
-  while (n > 1 && path[n - 1] == '/') n--;
-  const char *p = path + n;
-  while (p > path && p[-1] != '/') p--;
-  return p;
 }
 
 /* "a,b,c" -> numbers; returns the count or -1 on a malformed list */
@@ -286,17 +319,13 @@ static int check_length_unit(const char *u)
   return 0;
 }
 
-/* Apparent mass of g's lattice about ref; builds one lattice at Mach mach. */
-static hq_status apparent_mass_of(const hq_avl *g, double mach, const double ref[3], double M[6][6], hq_diag *d)
+/* The apparent mass for tables.yaml, about the tables' reference point (a lattice at the first Mach). */
+static hq_status apparent_mass_of_tables(const hq_avl *g, double mach, double M[6][6], hq_diag *d)
 {
   hq_vlm_options o;
   hq_vlm_options_default(&o);
   o.mach = mach;
-  hq_vlm *v = NULL;
-  hq_status s = hq_vlm_alloc(g, &o, &v, d);
-  if (!s) s = hq_vlm_apparent_mass(v, ref, M, d);
-  hq_vlm_free(v);
-  return s;
+  return hq_vlm_apparent_mass_of(g, &o, g->xyzref, M, d);
 }
 
 static int run_tables(const char *path, const tables_opts *t)
@@ -344,7 +373,7 @@ static int run_tables(const char *path, const tables_opts *t)
   /* recorded in the files: base names only, so the bytes do not depend on where it ran */
   char command[1024];
   snprintf(command, sizeof command, "hqkit vlm %s --tables %s --alpha-range %s --mach %s%s%s%s%s%s%s%s%s%s%s",
-           base_name(path), base_name(t->dir), t->alpha_text, t->mach_text, t->split_text ? " --per-side " : "",
+           hq_path_base_name(path), hq_path_base_name(t->dir), t->alpha_text, t->mach_text, t->split_text ? " --per-side " : "",
            t->split_text ? t->split_text : "", t->prefix ? " --prefix " : "", t->prefix ? t->prefix : "",
            t->ref_text ? " --ref " : "", t->ref_text ? t->ref_text : "", t->length_unit ? " --length-unit " : "",
            t->length_unit ? t->length_unit : "", t->second_order ? " --second-order" : "",
@@ -354,7 +383,7 @@ static int run_tables(const char *path, const tables_opts *t)
   hq_avl *g = NULL;
   hq_vlm_tables *tab = NULL;
   int rc = 0;
-  hq_vlm_tables_write_opts w = {.prefix = t->prefix, .command = command, .source = base_name(path)};
+  hq_vlm_tables_write_opts w = {.prefix = t->prefix, .command = command, .source = hq_path_base_name(path)};
   w.length_unit = t->length_unit;
   hq_vlm_options lo;
   hq_vlm_options_default(&lo);
@@ -367,15 +396,13 @@ static int run_tables(const char *path, const tables_opts *t)
     memcpy(g->xyzref, t->ref, sizeof t->ref);
   }
   if (st || hq_vlm_tables_compute(g, &lo, alpha, na, t->mach, t->nmach, split, nsplit, t->second_order, &tab, &d) ||
-      (w.length_unit && apparent_mass_of(g, t->mach[0], g->xyzref, w.am_matrix, &d))) {
+      (w.length_unit && apparent_mass_of_tables(g, t->mach[0], w.am_matrix, &d))) {
     rc = d.status == HQ_EUSAGE ? hq_cli_usage_error("vlm", "%s", d.message) : hq_cli_fail(&d);
   } else {
     memcpy(w.about, g->xyzref, sizeof w.about);
     if (hq_vlm_tables_write(tab, t->dir, &w, &d)) rc = hq_cli_fail(&d);
     else {
-      int n = 0;
-      for (int v = 0; v < tab->nvar; v++)
-        for (int k = 0; k < HQ_VLMT_NCOEF; k++) n += hq_vlm_tables_written(tab, v, k);
+      int n = hq_vlm_tables_count_written(tab);
       printf("%s: %d vortices, %d angles x %d Mach numbers; wrote %d tables and %s/tables.yaml%s\n", path,
              tab->nvortex, na, t->nmach, n, t->dir, w.length_unit ? " (with apparent_mass)" : "");
     }
@@ -386,97 +413,111 @@ static int run_tables(const char *path, const tables_opts *t)
   return rc;
 }
 
-int hq_cmd_vlm(int argc, char **argv)
-{
-  const char *path = NULL;
-  int json = 0, loading = 0, have_ref = 0, have_mach = 0;
-  double alpha = 0, beta = 0, mach = 0, ref[3] = {0, 0, 0};
-  enum { MAXDEF = 32 };
+enum { MAXDEF = 32 };
+
+/* The options of one run: a single condition, or --tables (tab.dir set). */
+typedef struct {
+  const char *path;
+  int json, loading, have_ref, have_mach, single;
+  double alpha, beta, mach, ref[3];
   char def_name[MAXDEF][HQ_AVL_NAME];
   double def_val[MAXDEF];
-  int ndef = 0, single = 0;
-  tables_opts tab = {0};
+  int ndef;
+  tables_opts tab;
+} vlm_args;
+
+/* 0, -1 after printing help, or an exit code after a usage message. */
+static int vlm_parse(int argc, char **argv, vlm_args *o)
+{
+  memset(o, 0, sizeof *o);
+  tables_opts *tab = &o->tab;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (hq_cli_is_help(a)) {
       fputs(help, stdout);
-      return 0;
+      return -1;
     }
     int last = i + 1 >= argc;
-    if (!strcmp(a, "--json")) json = 1, single = 1;
-    else if (!strcmp(a, "--loading")) loading = 1, single = 1;
-    else if (!strcmp(a, "--second-order")) tab.second_order = 1;
-    else if (!strcmp(a, "--avl-control-derivatives")) tab.avl_ctrl = 1;
+    if (!strcmp(a, "--json")) o->json = 1, o->single = 1;
+    else if (!strcmp(a, "--loading")) o->loading = 1, o->single = 1;
+    else if (!strcmp(a, "--second-order")) tab->second_order = 1;
+    else if (!strcmp(a, "--avl-control-derivatives")) tab->avl_ctrl = 1;
     else if (!strcmp(a, "--tables") || !strcmp(a, "--alpha-range") || !strcmp(a, "--per-side") ||
              !strcmp(a, "--prefix") || !strcmp(a, "--length-unit")) {
       if (last) return hq_cli_usage_error("vlm", "%s needs a value", a);
       const char *val = argv[++i];
-      if (!strcmp(a, "--tables")) tab.dir = val;
-      else if (!strcmp(a, "--alpha-range")) tab.alpha_text = val;
-      else if (!strcmp(a, "--per-side")) tab.split_text = val;
-      else if (!strcmp(a, "--length-unit")) tab.length_unit = val;
-      else tab.prefix = val;
+      if (!strcmp(a, "--tables")) tab->dir = val;
+      else if (!strcmp(a, "--alpha-range")) tab->alpha_text = val;
+      else if (!strcmp(a, "--per-side")) tab->split_text = val;
+      else if (!strcmp(a, "--length-unit")) tab->length_unit = val;
+      else tab->prefix = val;
     } else if (!strcmp(a, "--alpha") || !strcmp(a, "--beta")) {
-      single = 1;
+      o->single = 1;
       if (last) return hq_cli_usage_error("vlm", "%s needs an angle", a);
-      if (hq_cli_quantity("vlm", a, argv[++i], HQ_DIM_ANGLE, !strcmp(a, "--alpha") ? &alpha : &beta))
+      if (hq_cli_quantity("vlm", a, argv[++i], HQ_DIM_ANGLE, !strcmp(a, "--alpha") ? &o->alpha : &o->beta))
         return HQ_EUSAGE;
     } else if (!strcmp(a, "--mach")) {
       if (last) return hq_cli_usage_error("vlm", "--mach needs a number");
       if (strchr(argv[i + 1], ',')) { /* a list: tables only */
-        tab.mach_text = argv[++i];
-        tab.nmach = parse_list(tab.mach_text, tab.mach, MAXMACH);
-        if (tab.nmach < 0) return hq_cli_usage_error("vlm", "--mach %s: expected numbers separated by commas (at most %d)", tab.mach_text, MAXMACH);
+        tab->mach_text = argv[++i];
+        tab->nmach = parse_list(tab->mach_text, tab->mach, MAXMACH);
+        if (tab->nmach < 0) return hq_cli_usage_error("vlm", "--mach %s: expected numbers separated by commas (at most %d)", tab->mach_text, MAXMACH);
         continue;
       }
-      tab.mach_text = argv[i + 1];
-      if (hq_cli_quantity("vlm", a, argv[++i], HQ_DIM_NONE, &mach)) return HQ_EUSAGE;
-      tab.mach[0] = mach;
-      tab.nmach = 1;
-      if (!(mach >= 0 && mach < 1)) return hq_cli_usage_error("vlm", "--mach %s: need 0 <= M < 1", argv[i]);
-      have_mach = 1;
+      tab->mach_text = argv[i + 1];
+      if (hq_cli_quantity("vlm", a, argv[++i], HQ_DIM_NONE, &o->mach)) return HQ_EUSAGE;
+      tab->mach[0] = o->mach;
+      tab->nmach = 1;
+      if (!(o->mach >= 0 && o->mach < 1)) return hq_cli_usage_error("vlm", "--mach %s: need 0 <= M < 1", argv[i]);
+      o->have_mach = 1;
     } else if (!strcmp(a, "--ref")) {
-      if (last || parse_ref(argv[++i], ref)) return hq_cli_usage_error("vlm", "--ref takes X,Y,Z");
-      have_ref = 1;
-      tab.ref_text = argv[i];
-      memcpy(tab.ref, ref, sizeof ref);
+      if (last || parse_ref(argv[++i], o->ref)) return hq_cli_usage_error("vlm", "--ref takes X,Y,Z");
+      o->have_ref = 1;
+      tab->ref_text = argv[i];
+      memcpy(tab->ref, o->ref, sizeof o->ref);
     } else if (!strcmp(a, "--control")) {
-      single = 1;
+      o->single = 1;
       if (last) return hq_cli_usage_error("vlm", "--control takes NAME=ANGLE");
       const char *t = argv[++i], *eq = strchr(t, '=');
       if (!eq || eq == t || eq - t >= HQ_AVL_NAME) return hq_cli_usage_error("vlm", "--control takes NAME=ANGLE");
-      if (ndef == MAXDEF) return hq_cli_usage_error("vlm", "too many --control options");
-      memcpy(def_name[ndef], t, (size_t)(eq - t));
-      def_name[ndef][eq - t] = 0;
-      if (hq_cli_quantity("vlm", "--control", eq + 1, HQ_DIM_ANGLE, &def_val[ndef])) return HQ_EUSAGE;
-      ndef++;
+      if (o->ndef == MAXDEF) return hq_cli_usage_error("vlm", "too many --control options");
+      memcpy(o->def_name[o->ndef], t, (size_t)(eq - t));
+      o->def_name[o->ndef][eq - t] = 0;
+      if (hq_cli_quantity("vlm", "--control", eq + 1, HQ_DIM_ANGLE, &o->def_val[o->ndef])) return HQ_EUSAGE;
+      o->ndef++;
     } else if (a[0] == '-' && a[1]) {
       return hq_cli_usage_error("vlm", "unknown option %s (see hqkit vlm --help)", a);
-    } else if (!path) path = a;
-    else return hq_cli_usage_error("vlm", "one geometry file only (got %s and %s)", path, a);
+    } else if (!o->path) o->path = a;
+    else return hq_cli_usage_error("vlm", "one geometry file only (got %s and %s)", o->path, a);
   }
-  if (!path) return hq_cli_usage_error("vlm", "missing FILE.avl (see hqkit vlm --help)");
-  if (tab.dir) {
-    if (single)
+  if (!o->path) return hq_cli_usage_error("vlm", "missing FILE.avl (see hqkit vlm --help)");
+  if (tab->dir) {
+    if (o->single)
       return hq_cli_usage_error("vlm", "--tables goes with --alpha-range, --mach, --per-side, --prefix, --ref, "
                                        "--length-unit, --second-order only");
-    return run_tables(path, &tab);
+    return 0;
   }
-  if (tab.alpha_text || tab.split_text || tab.prefix || tab.length_unit || tab.second_order)
+  if (tab->alpha_text || tab->split_text || tab->prefix || tab->length_unit || tab->second_order)
     return hq_cli_usage_error("vlm", "--alpha-range, --per-side, --prefix, --length-unit and --second-order go with --tables");
-  if (tab.nmach > 1 || (tab.mach_text && strchr(tab.mach_text, ',')))
+  if (tab->nmach > 1 || (tab->mach_text && strchr(tab->mach_text, ',')))
     return hq_cli_usage_error("vlm", "a list of Mach numbers goes with --tables");
+  return 0;
+}
 
+/* One condition: solve, print text or JSON. */
+static int run_single(const vlm_args *o)
+{
+  const char *path = o->path;
   hq_diag d;
   hq_diag_clear(&d);
   hq_avl *g = NULL;
   if (hq_avl_read(path, &g, &d)) return hq_cli_fail(&d);
-  hq_vlm_options o;
-  hq_vlm_options_default(&o);
-  o.avl_control_derivatives = tab.avl_ctrl;
-  if (have_mach) {
-    o.mach = mach;
-    g->mach = mach;
+  hq_vlm_options vo;
+  hq_vlm_options_default(&vo);
+  vo.avl_control_derivatives = o->tab.avl_ctrl;
+  if (o->have_mach) {
+    vo.mach = o->mach;
+    g->mach = o->mach;
   }
   int nvar_d = g->ncontrol + g->ndesign;
   double *delta = calloc((size_t)(nvar_d ? nvar_d : 1), sizeof *delta);
@@ -485,38 +526,42 @@ int hq_cmd_vlm(int argc, char **argv)
     hq_diag_set(&d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
     return hq_cli_fail(&d);
   }
-  for (int k = 0; k < ndef; k++) {
-    int idx = hq_avl_control_index(g, def_name[k]);
-    if (idx < 0) {
-      for (int q = 0; q < g->ndesign; q++)
-        if (!strcmp(g->design_names[q], def_name[k])) idx = g->ncontrol + q;
-    }
+  for (int k = 0; k < o->ndef; k++) {
+    int idx = hq_avl_variable_index(g, o->def_name[k]);
     if (idx < 0) {
       free(delta);
       hq_avl_free(g);
-      return hq_cli_usage_error("vlm", "--control %s: %s has no such control", def_name[k], path);
+      return hq_cli_usage_error("vlm", "--control %s: %s has no such control", o->def_name[k], path);
     }
-    delta[idx] = def_val[k];
+    delta[idx] = o->def_val[k];
   }
   hq_vlm *v = NULL;
   hq_vlm_result *r = NULL;
   int rc = 0;
-  if (hq_vlm_alloc(g, &o, &v, &d) || hq_vlm_result_alloc(v, &r, &d)) {
+  if (hq_vlm_alloc(g, &vo, &v, &d) || hq_vlm_result_alloc(v, &r, &d)) {
     rc = hq_cli_fail(&d);
   } else {
     hq_vlm_cond c;
-    hq_vlm_cond_init(v, &c, alpha);
-    c.beta = beta;
+    hq_vlm_cond_init(v, &c, o->alpha);
+    c.beta = o->beta;
     c.delta = delta;
-    if (have_ref) memcpy(c.xyzref, ref, sizeof ref);
+    if (o->have_ref) memcpy(c.xyzref, o->ref, sizeof o->ref);
     double M[6][6];
     if (hq_vlm_solve(v, &c, r, &d) || hq_vlm_apparent_mass(v, c.xyzref, M, &d)) rc = hq_cli_fail(&d);
-    else if (json) print_json(path, g, v, &c, r, M, loading);
-    else print_text(path, g, v, &c, r, M, loading);
+    else if (o->json) print_json(path, g, v, &c, r, M, o->loading);
+    else print_text(path, g, v, &c, r, M, o->loading);
   }
   hq_vlm_result_free(r);
   hq_vlm_free(v);
   free(delta);
   hq_avl_free(g);
   return rc;
+}
+
+int hq_cmd_vlm(int argc, char **argv)
+{
+  static vlm_args o;   /* large (names of the deflected controls): not on the stack */
+  int rc = vlm_parse(argc, argv, &o);
+  if (rc) return rc < 0 ? 0 : rc;
+  return o.tab.dir ? run_tables(o.path, &o.tab) : run_single(&o);
 }

@@ -64,3 +64,18 @@ double hq_vlm_apparent_mass_entry(const double M[6][6], int i, int j)
   if (fabs(x) <= 1e-12 * bound || x == 0) return 0.0; /* also turns -0 into 0 */
   return x;
 }
+
+hq_status hq_vlm_apparent_mass_of(const hq_avl *g, const hq_vlm_options *o, const double about[3], double M[6][6],
+                                  hq_diag *d)
+{
+  hq_vlm_options def;
+  if (!o) {
+    hq_vlm_options_default(&def);
+    o = &def;
+  }
+  hq_vlm *v = NULL;
+  hq_status s = hq_vlm_alloc(g, o, &v, d);
+  if (!s) s = hq_vlm_apparent_mass(v, about, M, d);
+  hq_vlm_free(v);
+  return s;
+}

@@ -851,3 +851,11 @@ int hq_avl_control_index(const hq_avl *g, const char *name)
     if (strcasecmp_ascii(g->control_names[i], name) == 0) return i;
   return -1;
 }
+
+int hq_avl_variable_index(const hq_avl *g, const char *name)
+{
+  int i = hq_avl_control_index(g, name);
+  for (int k = 0; i < 0 && k < g->ndesign; k++)
+    if (strcmp(g->design_names[k], name) == 0) i = g->ncontrol + k;
+  return i;
+}

@@ -398,6 +398,14 @@ int hq_vlm_tables_written(const hq_vlm_tables *t, int var, int coef)
   return 0;
 }
 
+int hq_vlm_tables_count_written(const hq_vlm_tables *t)
+{
+  int n = 0;
+  for (int v = 0; v < t->nvar; v++)
+    for (int k = 0; k < HQ_VLMT_NCOEF; k++) n += hq_vlm_tables_written(t, v, k);
+  return n;
+}
+
 static void stem(const hq_vlm_tables *t, int var, int coef, char *buf, size_t n)
 {
   if (var == HQ_VLMT_V_ZERO) snprintf(buf, n, "%s0", coef_names[coef]);
