@@ -255,6 +255,12 @@ hq_status hq_sim_dutch_roll(const hq_aircraft *ac, const double *x0, const doubl
                             const hq_sim_dutch_roll_options *o, hq_sim_history **hist, hq_sim_result *res,
                             hq_diag *d);
 
+/* The test's doublet (o NULL: the defaults) added to a simulator the caller set up: its own
+ * method, step, limits, end time (o->t_end for the test's), output and other inputs and events,
+ * as `hqkit sim --dutch-roll` does; hq_sim_dutch_roll is this on the test's own simulator.
+ * HQ_EUSAGE: the model has no pilot input o->rudder, or no room for another input. */
+hq_status hq_sim_dutch_roll_add(hq_sim *s, const hq_sim_dutch_roll_options *o, hq_diag *d);
+
 #ifdef __cplusplus
 }
 #endif

@@ -39,28 +39,37 @@ static const char *help =
 
 #define MAX_SPECS 16
 
-int hq_cmd_sim(int argc, char **argv)
-{
-  const char *path = NULL, *output = NULL;
+/* The command line of one run. specs[k] NULL is the Dutch-roll test's doublet, kept in its place
+ * among the inputs (they add up in this order). */
+typedef struct {
+  const char *path, *output;
   const char *specs[MAX_SPECS];
-  int nspec = 0, nfail = 0, dutch = 0;
+  int nspec, nfail;
   int fail_engine[HQ_SIM_MAX_EVENTS];
   double fail_time[HQ_SIM_MAX_EVENTS];
-  double tol = 1e-8;
-
   hq_sim_options o;
-  hq_sim_options_default(&o);
+  hq_sim_dutch_roll_options dr;
   hq_cli_point_opts po;
-  hq_cli_point_opts_init(&po);
+} sim_args;
+
+/* 0, -1 after printing help, or an exit code after a usage message. */
+static int sim_parse(int argc, char **argv, sim_args *c)
+{
+  double tol = 1e-8;
+  hq_sim_options *o = &c->o;
+  memset(c, 0, sizeof *c);
+  hq_sim_options_default(o);
+  hq_sim_dutch_roll_options_default(&c->dr);
+  hq_cli_point_opts_init(&c->po);
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    if (hq_cli_is_help(a)) { fputs(help, stdout); return 0; }
-    int r = hq_cli_point_opt("sim", argc, argv, &i, &po);
+    if (hq_cli_is_help(a)) { fputs(help, stdout); return -1; }
+    int r = hq_cli_point_opt("sim", argc, argv, &i, &c->po);
     if (r < 0) return HQ_EUSAGE;
     if (r) continue;
     struct { const char *opt; hq_dim dim; double *dst; } q[] = {
-      {"--duration", HQ_DIM_TIME, &o.t_end}, {"--dt", HQ_DIM_TIME, &o.dt},
-      {"--alpha-limit", HQ_DIM_ANGLE, &o.alpha_limit}, {"--beta-limit", HQ_DIM_ANGLE, &o.beta_limit},
+      {"--duration", HQ_DIM_TIME, &o->t_end}, {"--dt", HQ_DIM_TIME, &o->dt},
+      {"--alpha-limit", HQ_DIM_ANGLE, &o->alpha_limit}, {"--beta-limit", HQ_DIM_ANGLE, &o->beta_limit},
       {"--tolerance", HQ_DIM_NONE, &tol},
     };
     int done = 0;
@@ -73,64 +82,85 @@ int hq_cmd_sim(int argc, char **argv)
     if (done) continue;
     if (strcmp(a, "--input") == 0) {
       if (!v) return hq_cli_usage_error("sim", "--input needs NAME:SHAPE[,key=value...]");
-      if (nspec >= MAX_SPECS) return hq_cli_usage_error("sim", "at most %d --input", MAX_SPECS);
-      specs[nspec++] = v;
+      if (c->nspec >= MAX_SPECS) return hq_cli_usage_error("sim", "at most %d --input", MAX_SPECS);
+      c->specs[c->nspec++] = v;
       i++;
     } else if (strcmp(a, "--engine-fail") == 0) {
       const char *at = v ? strchr(v, '@') : NULL;
       char *end;
       long n = v ? strtol(v, &end, 10) : 0;
       if (!at || n < 1 || end != at) return hq_cli_usage_error("sim", "--engine-fail takes N@TIME, e.g. 1@5s");
-      if (nfail >= HQ_SIM_MAX_EVENTS) return hq_cli_usage_error("sim", "too many --engine-fail");
-      if (hq_cli_quantity("sim", a, at + 1, HQ_DIM_TIME, &fail_time[nfail])) return HQ_EUSAGE;
-      fail_engine[nfail++] = (int)n - 1;
+      if (c->nfail >= HQ_SIM_MAX_EVENTS) return hq_cli_usage_error("sim", "too many --engine-fail");
+      if (hq_cli_quantity("sim", a, at + 1, HQ_DIM_TIME, &c->fail_time[c->nfail])) return HQ_EUSAGE;
+      c->fail_engine[c->nfail++] = (int)n - 1;
       i++;
     } else if (strcmp(a, "--method") == 0) {
       int mth = v ? hq_sim_method_parse(v) : -1;
       if (mth < 0) return hq_cli_usage_error("sim", "--method takes rk4, rk4-gsl, rkf45, rkck or rk8pd");
-      o.method = (hq_sim_method)mth;
+      o->method = (hq_sim_method)mth;
       i++;
     } else if (strcmp(a, "--every") == 0) {
       char *end;
       long n = v ? strtol(v, &end, 10) : 0;
       if (!v || *end || n < 1 || n > 1000000) return hq_cli_usage_error("sim", "--every takes a whole number >= 1");
-      o.decimation = (int)n;
+      o->decimation = (int)n;
       i++;
     } else if (strcmp(a, "--units") == 0) {
-      if (v && strcmp(v, "ft") == 0) o.units = HQ_SIM_UNITS_FT;
-      else if (v && strcmp(v, "si") == 0) o.units = HQ_SIM_UNITS_SI;
+      if (v && strcmp(v, "ft") == 0) o->units = HQ_SIM_UNITS_FT;
+      else if (v && strcmp(v, "si") == 0) o->units = HQ_SIM_UNITS_SI;
       else return hq_cli_usage_error("sim", "--units takes ft or si");
       i++;
     } else if (strcmp(a, "--output") == 0) {
       if (!v) return hq_cli_usage_error("sim", "--output needs a file name");
-      output = v;
+      c->output = v;
       i++;
     } else if (strcmp(a, "--stop-below-ground") == 0) {
-      o.stop_below_ground = 1;
+      o->stop_below_ground = 1;
     } else if (strcmp(a, "--dutch-roll") == 0) {
-      /* spec/method.md section 7 defaults, through the library's Dutch-roll options */
-      hq_sim_dutch_roll_options dr;
-      hq_sim_dutch_roll_options_default(&dr);
-      static char dspec[160];
-      snprintf(dspec, sizeof dspec, "%s:doublet,amplitude=%.17gdeg,width=%.17gs,start=%.17gs", dr.rudder,
-               dr.amplitude * 180.0 / M_PI, dr.width, dr.settle);
-      if (nspec >= MAX_SPECS) return hq_cli_usage_error("sim", "at most %d --input", MAX_SPECS);
-      specs[nspec++] = dspec;
-      o.t_end = dr.t_end;
-      dutch = 1;
+      /* the library's test (spec/method.md section 7): its doublet here, its end time unless a
+       * later --duration changes it; step, method and output stay this command's */
+      if (c->nspec >= MAX_SPECS) return hq_cli_usage_error("sim", "at most %d --input", MAX_SPECS);
+      c->specs[c->nspec++] = NULL;
+      o->t_end = c->dr.t_end;
     } else if (a[0] == '-') {
       return hq_cli_usage_error("sim", "unknown option '%s'", a);
     } else {
-      if (path) return hq_cli_usage_error("sim", "one model file at a time");
-      path = a;
+      if (c->path) return hq_cli_usage_error("sim", "one model file at a time");
+      c->path = a;
     }
   }
-  (void)dutch;
-  if (!path) return hq_cli_usage_error("sim", "a model file is needed");
-  o.eps_abs = o.eps_rel = tol;
+  if (!c->path) return hq_cli_usage_error("sim", "a model file is needed");
+  o->eps_abs = o->eps_rel = tol;
+  return 0;
+}
+
+/* The simulator for the run: options, inputs (the test's doublet in its place), events. */
+static hq_sim *sim_setup(const sim_args *c, const hq_aircraft *ac, hq_diag *d)
+{
+  hq_sim *s = hq_sim_alloc(ac, &c->o, d);
+  hq_status st = s ? HQ_OK : d->status;
+  for (int k = 0; k < c->nspec && !st; k++)
+    st = c->specs[k] ? hq_sim_add_input_spec(s, c->specs[k], d) : hq_sim_dutch_roll_add(s, &c->dr, d);
+  for (int k = 0; k < c->nfail && !st; k++) {
+    hq_sim_event ev = {.kind = HQ_SIM_ENGINE_FAIL, .time = c->fail_time[k], .engine = c->fail_engine[k]};
+    st = hq_sim_add_event(s, &ev, d);
+  }
+  if (st) {
+    hq_sim_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+int hq_cmd_sim(int argc, char **argv)
+{
+  static sim_args c;   /* the option groups are large: not on the stack */
+  int rc = sim_parse(argc, argv, &c);
+  if (rc) return rc < 0 ? 0 : rc;
+  const char *output = c.output;
 
   hq_diag d;
-  hq_model *m = hq_model_load(path, &d);
+  hq_model *m = hq_model_load(c.path, &d);
   if (!m) return hq_cli_fail(&d);
   hq_aircraft ac;
   hq_trim_problem *tp = NULL;
@@ -138,7 +168,7 @@ int hq_cmd_sim(int argc, char **argv)
   FILE *f = NULL;
   /* the initial condition: a trim at the condition */
   hq_trim_target t;
-  int rc = hq_cli_point_setup("sim", &po, m, &ac, &t);
+  rc = hq_cli_point_setup("sim", &c.po, m, &ac, &t);
   if (rc) goto done;
   static hq_trim_result tr;
   if (!(tp = hq_trim_alloc(&ac, &t, &d)) || hq_trim_solve(tp, NULL, &tr, &d)) {
@@ -147,24 +177,11 @@ int hq_cmd_sim(int argc, char **argv)
   }
   if (tr.verdict != HQ_TRIM_TRIMMED) fprintf(stderr, "hqkit sim: note: %s: %s\n", hq_trim_verdict_name(tr.verdict), tr.reason);
 
-  if (!(s = hq_sim_alloc(&ac, &o, &d))) {
+  if (!(s = sim_setup(&c, &ac, &d))) {
     rc = hq_cli_fail(&d);
     goto done;
   }
-  for (int k = 0; k < nspec; k++)
-    if (hq_sim_add_input_spec(s, specs[k], &d)) {
-      rc = hq_cli_fail(&d);
-      goto done;
-    }
-  for (int k = 0; k < nfail; k++) {
-    hq_sim_event ev = {.kind = HQ_SIM_ENGINE_FAIL, .time = fail_time[k], .engine = fail_engine[k]};
-    if (hq_sim_add_event(s, &ev, &d)) {
-      rc = hq_cli_fail(&d);
-      goto done;
-    }
-  }
-  f = output ? fopen(output, "w") : stdout;
-  if (!f) {
+  f = output ? fopen(output, "w") : stdout;  if (!f) {
     hq_diag_set(&d, HQ_EIO, output, 0, 0, "cannot open for writing");
     rc = hq_cli_fail(&d);
     goto done;

@@ -23,6 +23,20 @@ void hq_sim_dutch_roll_options_default(hq_sim_dutch_roll_options *o)
   o->decimation = 1;
 }
 
+hq_status hq_sim_dutch_roll_add(hq_sim *s, const hq_sim_dutch_roll_options *o, hq_diag *d)
+{
+  hq_sim_dutch_roll_options def;
+  if (!o) {
+    hq_sim_dutch_roll_options_default(&def);
+    o = &def;
+  }
+  int rudder = hq_model_input(hq_sim_get_aircraft(s)->model, o->rudder);
+  if (rudder < 0) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "Dutch-roll test: the model has no pilot input '%s'", o->rudder);
+  hq_sim_input in = {.input = rudder, .shape = HQ_SIM_DOUBLET, .start = o->settle, .amplitude = o->amplitude,
+                     .width = o->width};
+  return hq_sim_add_input(s, &in, d);
+}
+
 hq_status hq_sim_dutch_roll(const hq_aircraft *ac, const double *x0, const double *u0,
                             const hq_sim_dutch_roll_options *o, hq_sim_history **hist, hq_sim_result *res,
                             hq_diag *d)
@@ -34,8 +48,8 @@ hq_status hq_sim_dutch_roll(const hq_aircraft *ac, const double *x0, const doubl
   }
   *hist = NULL;
   memset(res, 0, sizeof *res);
-  int rudder = hq_model_input(ac->model, o->rudder);
-  if (rudder < 0) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "Dutch-roll test: the model has no pilot input '%s'", o->rudder);
+  if (hq_model_input(ac->model, o->rudder) < 0)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "Dutch-roll test: the model has no pilot input '%s'", o->rudder);
   if (!(o->settle >= 0) || !(o->t_end > o->settle + 2 * o->width))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0,
                        "Dutch-roll test: the end time (%g s) must come after the settling time and the doublet "
@@ -48,9 +62,7 @@ hq_status hq_sim_dutch_roll(const hq_aircraft *ac, const double *x0, const doubl
   so.decimation = o->decimation;
   hq_sim *s = hq_sim_alloc(ac, &so, d);
   if (!s) return d ? d->status : HQ_EUSAGE;
-  hq_sim_input in = {.input = rudder, .shape = HQ_SIM_DOUBLET, .start = o->settle, .amplitude = o->amplitude,
-                     .width = o->width};
-  hq_status st = hq_sim_add_input(s, &in, d);
+  hq_status st = hq_sim_dutch_roll_add(s, o, d);
   if (!st) {
     *hist = hq_sim_history_alloc(s);
     if (!*hist) st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory for the Dutch-roll time history");

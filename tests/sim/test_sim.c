@@ -416,8 +416,22 @@ static void test_dutch_roll(void)
     CHECK(0);
   }
   hq_logdec_free(w);
-  hq_sim_history_free(h);
+  /* the doublet on a simulator set up by the caller (as hqkit sim --dutch-roll): the same run */
+  hq_sim_options so;
+  hq_sim_options_default(&so);
+  so.t_end = o.t_end;
+  hq_sim *s = hq_sim_alloc(&ac, &so, &d);
+  hq_sim_history *h2 = s ? hq_sim_history_alloc(s) : NULL;
+  CHECK(s && h2 && hq_sim_dutch_roll_add(s, &o, &d) == HQ_OK);
+  CHECK(s && h2 && hq_sim_run(s, x_trim, u_trim, h2, NULL, &res, &d) == HQ_OK);
+  CHECK(h2 && h2->n == h->n && h2->nchan == h->nchan);
+  for (int c = 0; h2 && h2->n == h->n && c < h->nchan; c++)
+    CHECK(memcmp(hq_sim_history_col(h2, c), hq_sim_history_col(h, c), h->n * sizeof(double)) == 0);
+  hq_sim_history_free(h2);
   strcpy(o.rudder, "pedal");
+  CHECK(s && hq_sim_dutch_roll_add(s, &o, &d) == HQ_EUSAGE && strstr(d.message, "'pedal'") != NULL);
+  hq_sim_free(s);
+  hq_sim_history_free(h);
   CHECK(hq_sim_dutch_roll(&ac, x_trim, u_trim, &o, &h, &res, &d) == HQ_EUSAGE);
   CHECK(h == NULL);
 }
