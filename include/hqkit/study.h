@@ -138,6 +138,14 @@ hq_status hq_study_stall_run(const hq_analysis *a, hq_study_stall *st, hq_diag *
 hq_status hq_study_run(const hq_analysis *a, int nthreads, hq_study *s, hq_diag *d);
 void hq_study_free(hq_study *s);
 
+/* Counts over a study's points: how many trimmed, and the trimmed ones by worst Level
+ * (by_worst_level[1..3] Levels 1-3, [4] worse than Level 3, [0] none graded). */
+typedef struct {
+  int points, trimmed;
+  int by_worst_level[5];
+} hq_study_summary;
+void hq_study_summarize(const hq_study *s, hq_study_summary *sum);
+
 /* Reports: Markdown table, CSV, JSON (the input of hqkit regress), written to dir
  * (created if needed) as hq-levels.md, hq-levels.csv, hq-levels.json, each atomically; with
  * stall_speed also stall-speeds.csv, with geometry plan-view.svg (analyses/README.md). */

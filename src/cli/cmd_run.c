@@ -53,13 +53,11 @@ int hq_cmd_run(int argc, char **argv)
   int rc = 0;
   if (hq_study_run(a, threads, &s, &d) || hq_study_write_reports(a, &s, dir, &d)) rc = hq_cli_fail(&d);
   else {
-    int trimmed = 0, level[5] = {0};
-    for (int i = 0; i < s.npoints; i++) {
-      trimmed += s.results[i].trimmed;
-      if (s.results[i].trimmed) level[s.results[i].worst_level]++;
-    }
+    hq_study_summary sum;
+    hq_study_summarize(&s, &sum);
+    const int *level = sum.by_worst_level;
     printf("study %s: %d points, %d trimmed, %d not trimmable; worst Level 1: %d, 2: %d, 3: %d, worse: %d\n", a->name,
-           s.npoints, trimmed, s.npoints - trimmed, level[1], level[2], level[3], level[4]);
+           sum.points, sum.trimmed, sum.points - sum.trimmed, level[1], level[2], level[3], level[4]);
     printf("wrote %s/hq-levels.md, hq-levels.csv, hq-levels.json (%.3f s, %d thread%s)\n", dir, s.seconds, threads,
            threads > 1 ? "s" : "");
   }

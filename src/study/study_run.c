@@ -85,3 +85,15 @@ void hq_study_free(hq_study *s)
   free(s->stall);
   memset(s, 0, sizeof *s);
 }
+
+void hq_study_summarize(const hq_study *s, hq_study_summary *sum)
+{
+  memset(sum, 0, sizeof *sum);
+  sum->points = s->npoints;
+  for (int i = 0; i < s->npoints; i++) {
+    const hq_point_result *r = &s->results[i];
+    if (!r->trimmed) continue;
+    sum->trimmed++;
+    if (r->worst_level >= 0 && r->worst_level <= 4) sum->by_worst_level[r->worst_level]++;
+  }
+}

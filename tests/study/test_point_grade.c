@@ -89,5 +89,18 @@ int main(void)
   add(&r, mode(HQ_MODE_SPIRAL, -0.01, 0));
   hq_point_grade(&r, HQ_CLASS_III, HQ_CAT_C);
   CHECK(r.crit[HQ_CRIT_SPIRAL].level == 1);
+  /* the summary of a study: trimmed points by worst Level (what hqkit run prints) */
+  {
+    static hq_point_result res[4];
+    hq_study st = {.npoints = 4, .results = res};
+    res[0].trimmed = 1, res[0].worst_level = 2;
+    res[1].trimmed = 1, res[1].worst_level = HQ_LEVEL_WORSE;
+    res[2].trimmed = 0, res[2].worst_level = 0;
+    res[3].trimmed = 1, res[3].worst_level = 2;
+    hq_study_summary sum;
+    hq_study_summarize(&st, &sum);
+    CHECK(sum.points == 4 && sum.trimmed == 3);
+    CHECK(sum.by_worst_level[0] == 0 && sum.by_worst_level[2] == 2 && sum.by_worst_level[4] == 1);
+  }
   CHECK_DONE();
 }
