@@ -72,12 +72,19 @@ static const char *verdict_key(hq_trim_verdict v)
   return v == HQ_TRIM_TRIMMED ? "trimmed" : v == HQ_TRIM_ON_LIMIT ? "on_limit" : "not_trimmable";
 }
 
+/* One run's outcome, for the printers. */
 typedef struct {
   const hq_model *m;
   const hq_aircraft *ac;
   const hq_trim_target *t;
   int have_cas;
   double cas;    /* m/s, ISA */
+  int stall;     /* --stall-speed */
+  hq_status s;   /* of the trim or the search */
+  const char *message;   /* its diagnostic */
+  double vt, tol;        /* speed of the result (the stall speed when found), search tolerance */
+  const hq_trim_result *res;
+  const hq_trim_stall *st;
 } ctx;
 
 static void json_result(hq_json *j, const ctx *c, const hq_trim_result *r)
@@ -161,139 +168,166 @@ static void print_result(const ctx *c, const hq_trim_result *r)
          r->out.gamma * DEG, r->turn_rate * DEG, r->out.climb_rate, r->out.nz, r->out.air.mach, r->out.air.qbar);
 }
 
-int hq_cmd_trim(int argc, char **argv)
+static void print_json(const ctx *c)
 {
-  const char *path = NULL;
-  int json = 0, stall = 0;
-  double tol = 0.01;
+  const hq_model *m = c->m;
+  const hq_aircraft *ac = c->ac;
+  const hq_trim_target *t = c->t;
+  const hq_trim_stall *st = c->st;
+  hq_json j;
+  hq_json_init(&j, stdout);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "model"); hq_json_string(&j, m->name);
+  hq_json_key(&j, "dataset"); hq_json_string(&j, m->datasets[ac->dataset].name);
+  hq_json_key(&j, "mass_case"); hq_json_string(&j, ac->mass.name);
+  hq_json_key(&j, "cg_mac"); hq_json_number(&j, hq_aircraft_cg_mac(ac));
+  hq_json_key(&j, "engines_failed");
+  hq_json_begin_array(&j);
+  for (int e = 0; e < m->nengines; e++)
+    if ((ac->engine_failed >> e) & 1) hq_json_string(&j, m->engines[e].name);
+  hq_json_end_array(&j);
+  hq_json_key(&j, "condition");
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "kind"); hq_json_string(&j, hq_trim_kind_name(t->kind));
+  json_q(&j, "tas", c->vt, "m/s");
+  if (c->have_cas) json_q(&j, "cas_isa", c->cas, "m/s");
+  json_q(&j, "altitude", t->altitude, "m");
+  json_q(&j, "gamma", t->gamma, "rad");
+  if (!isnan(t->bank)) json_q(&j, "bank", t->bank, "rad");
+  if (!isnan(t->turn_rate)) json_q(&j, "turn_rate", t->turn_rate, "rad/s");
+  if (!isnan(t->load_factor)) { hq_json_key(&j, "load_factor"); hq_json_number(&j, t->load_factor); }
+  if (!isnan(t->beta)) json_q(&j, "beta", t->beta, "rad");
+  hq_json_end_object(&j);
+  if (!c->stall || c->s == HQ_OK) json_result(&j, c, c->res);
+  if (c->stall) {
+    hq_json_key(&j, "stall");
+    hq_json_begin_object(&j);
+    hq_json_key(&j, "found"); hq_json_bool(&j, c->s == HQ_OK);
+    if (c->s == HQ_OK) {
+      json_q(&j, "speed", st->speed, "m/s");
+      if (c->have_cas) json_q(&j, "cas_isa", c->cas, "m/s");
+      json_q(&j, "speed_fail", st->speed_fail, "m/s");
+      json_q(&j, "tolerance", c->tol, "m/s");
+      hq_json_key(&j, "limit_reason"); hq_json_string(&j, st->below.reason);
+      hq_json_key(&j, "trims"); hq_json_int(&j, st->trims);
+      hq_json_key(&j, "evaluations"); hq_json_int(&j, st->evaluations);
+    } else {
+      hq_json_key(&j, "reason"); hq_json_string(&j, c->message);
+    }
+    hq_json_end_object(&j);
+  }
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
+}
+
+static void print_text(const ctx *c)
+{
+  const hq_model *m = c->m;
+  const hq_aircraft *ac = c->ac;
+  const hq_trim_target *t = c->t;
+  const hq_trim_stall *st = c->st;
+  printf("trim %s (dataset %s, mass case %s, mass %.6g kg, cg %.4f MAC", m->name, m->datasets[ac->dataset].name,
+         ac->mass.name, ac->mass.mass, hq_aircraft_cg_mac(ac));
+  for (int e = 0; e < m->nengines; e++)
+    if ((ac->engine_failed >> e) & 1) printf(", engine %s failed", m->engines[e].name);
+  printf(")\ncondition: %s, TAS %.6g m/s", hq_trim_kind_name(t->kind), c->vt);
+  if (c->have_cas) printf(" (CAS %.6g m/s, ISA)", c->cas);
+  printf(", altitude %.6g m, gamma %.6g deg", t->altitude, t->gamma * DEG);
+  if (!isnan(t->bank)) printf(", bank %.6g deg", t->bank * DEG);
+  if (!isnan(t->turn_rate)) printf(", turn rate %.6g deg/s", t->turn_rate * DEG);
+  if (!isnan(t->load_factor)) printf(", load factor %.6g", t->load_factor);
+  if (!isnan(t->beta)) printf(", beta %.6g deg", t->beta * DEG);
+  printf("\n");
+  if (c->stall && c->s == HQ_OK) {
+    printf("lowest trimmable speed: TAS %.6g m/s", st->speed);
+    if (c->have_cas) printf(" (CAS %.6g m/s, ISA)", c->cas);
+    printf("; not trimmable at %.6g m/s (tolerance %.3g m/s): %s\n", st->speed_fail, c->tol, st->below.reason);
+    printf("search: %d trims, %d model evaluations; the trim at the lowest speed:\n", st->trims, st->evaluations);
+  }
+  if (!c->stall || c->s == HQ_OK) print_result(c, c->res);
+}
+
+typedef struct {
+  const char *path;
+  int json, stall;
+  double tol;
   hq_cli_point_opts po;
-  hq_cli_point_opts_init(&po);
+} trim_args;
+
+/* 0, -1 after printing help, or an exit code after a usage message. */
+static int trim_parse(int argc, char **argv, trim_args *o)
+{
+  memset(o, 0, sizeof *o);
+  o->tol = 0.01;
+  hq_cli_point_opts_init(&o->po);
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    if (hq_cli_is_help(a)) { fputs(help, stdout); return 0; }
-    int r = hq_cli_point_opt("trim", argc, argv, &i, &po);
+    if (hq_cli_is_help(a)) { fputs(help, stdout); return -1; }
+    int r = hq_cli_point_opt("trim", argc, argv, &i, &o->po);
     if (r < 0) return HQ_EUSAGE;
     if (r) continue;
-    if (strcmp(a, "--json") == 0) { json = 1; continue; }
-    if (strcmp(a, "--stall-speed") == 0) { stall = 1; continue; }
+    if (strcmp(a, "--json") == 0) { o->json = 1; continue; }
+    if (strcmp(a, "--stall-speed") == 0) { o->stall = 1; continue; }
     if (strcmp(a, "--speed-tol") == 0) {
-      if (hq_cli_quantity("trim", a, v, HQ_DIM_SPEED, &tol)) return HQ_EUSAGE;
+      if (hq_cli_quantity("trim", a, v, HQ_DIM_SPEED, &o->tol)) return HQ_EUSAGE;
       i++;
       continue;
     }
     if (a[0] == '-') return hq_cli_usage_error("trim", "unknown option '%s'", a);
-    if (path) return hq_cli_usage_error("trim", "one model file at a time");
-    path = a;
+    if (o->path) return hq_cli_usage_error("trim", "one model file at a time");
+    o->path = a;
   }
-  if (!path) return hq_cli_usage_error("trim", "a model file is needed");
-  if (!(tol > 0)) return hq_cli_usage_error("trim", "--speed-tol must be positive");
+  if (!o->path) return hq_cli_usage_error("trim", "a model file is needed");
+  if (!(o->tol > 0)) return hq_cli_usage_error("trim", "--speed-tol must be positive");
+  return 0;
+}
+
+int hq_cmd_trim(int argc, char **argv)
+{
+  static trim_args o;   /* the option groups are large: not on the stack */
+  int rc = trim_parse(argc, argv, &o);
+  if (rc) return rc < 0 ? 0 : rc;
   hq_diag d;
   hq_diag_clear(&d);
-  hq_model *m = hq_model_load(path, &d);
+  hq_model *m = hq_model_load(o.path, &d);
   if (!m) return hq_cli_fail(&d);
   hq_aircraft ac;
   hq_trim_problem *p = NULL;
   hq_trim_target t;
-  int rc = hq_cli_point_setup("trim", &po, m, &ac, &t);
+  rc = hq_cli_point_setup("trim", &o.po, m, &ac, &t);
   if (rc) goto done;
 
-  ctx c = {.m = m, .ac = &ac, .t = &t};
+  ctx c = {.m = m, .ac = &ac, .t = &t, .stall = o.stall, .tol = o.tol, .message = d.message};
   hq_atmos_state isa;
   int have_isa = hq_atmos_isa(t.altitude, 0.0, &isa, NULL) == HQ_OK;
   p = hq_trim_alloc(&ac, &t, &d);
   if (!p) { rc = d.status == HQ_EUSAGE ? hq_cli_usage_error("trim", "%s", d.message) : hq_cli_fail(&d); goto done; }
 
   /* results are large (tens of kB): on the heap */
-  hq_trim_result *resp = calloc(1, sizeof *resp);
-  hq_trim_stall *stp = calloc(1, sizeof *stp);
-  if (!resp || !stp) {
-    free(resp);
-    free(stp);
+  hq_trim_result *res = calloc(1, sizeof *res);
+  hq_trim_stall *st = calloc(1, sizeof *st);
+  if (!res || !st) {
+    free(res);
+    free(st);
     hq_diag_set(&d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
     rc = hq_cli_fail(&d);
     goto done;
   }
-  hq_trim_result *res = resp;
-  hq_trim_stall *st = stp;
-  hq_status s;
-  if (stall) {
-    s = hq_trim_stall_speed(p, t.vt, tol, st, &d);
-    if (s == HQ_OK) *res = st->at;
+  if (o.stall) {
+    c.s = hq_trim_stall_speed(p, t.vt, o.tol, st, &d);
+    if (c.s == HQ_OK) *res = st->at;
   } else {
-    s = hq_trim_solve(p, NULL, res, &d);
+    c.s = hq_trim_solve(p, NULL, res, &d);
   }
-  double vt = stall && s == HQ_OK ? st->speed : t.vt;
-  c.have_cas = have_isa && hq_atmos_convert(&isa, HQ_AIRSPEED_TAS, vt, HQ_AIRSPEED_CAS, &c.cas, NULL) == HQ_OK;
-  const char *ds = m->datasets[ac.dataset].name;
-  if (json) {
-    hq_json j;
-    hq_json_init(&j, stdout);
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "model"); hq_json_string(&j, m->name);
-    hq_json_key(&j, "dataset"); hq_json_string(&j, ds);
-    hq_json_key(&j, "mass_case"); hq_json_string(&j, ac.mass.name);
-    hq_json_key(&j, "cg_mac"); hq_json_number(&j, hq_aircraft_cg_mac(&ac));
-    hq_json_key(&j, "engines_failed");
-    hq_json_begin_array(&j);
-    for (int e = 0; e < m->nengines; e++)
-      if ((ac.engine_failed >> e) & 1) hq_json_string(&j, m->engines[e].name);
-    hq_json_end_array(&j);
-    hq_json_key(&j, "condition");
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "kind"); hq_json_string(&j, hq_trim_kind_name(t.kind));
-    json_q(&j, "tas", vt, "m/s");
-    if (c.have_cas) json_q(&j, "cas_isa", c.cas, "m/s");
-    json_q(&j, "altitude", t.altitude, "m");
-    json_q(&j, "gamma", t.gamma, "rad");
-    if (!isnan(t.bank)) json_q(&j, "bank", t.bank, "rad");
-    if (!isnan(t.turn_rate)) json_q(&j, "turn_rate", t.turn_rate, "rad/s");
-    if (!isnan(t.load_factor)) { hq_json_key(&j, "load_factor"); hq_json_number(&j, t.load_factor); }
-    if (!isnan(t.beta)) json_q(&j, "beta", t.beta, "rad");
-    hq_json_end_object(&j);
-    if (!stall || s == HQ_OK) json_result(&j, &c, res);
-    if (stall) {
-      hq_json_key(&j, "stall");
-      hq_json_begin_object(&j);
-      hq_json_key(&j, "found"); hq_json_bool(&j, s == HQ_OK);
-      if (s == HQ_OK) {
-        json_q(&j, "speed", st->speed, "m/s");
-        if (c.have_cas) json_q(&j, "cas_isa", c.cas, "m/s");
-        json_q(&j, "speed_fail", st->speed_fail, "m/s");
-        json_q(&j, "tolerance", tol, "m/s");
-        hq_json_key(&j, "limit_reason"); hq_json_string(&j, st->below.reason);
-        hq_json_key(&j, "trims"); hq_json_int(&j, st->trims);
-        hq_json_key(&j, "evaluations"); hq_json_int(&j, st->evaluations);
-      } else {
-        hq_json_key(&j, "reason"); hq_json_string(&j, d.message);
-      }
-      hq_json_end_object(&j);
-    }
-    hq_json_end_object(&j);
-    hq_json_finish(&j);
-  } else {
-    printf("trim %s (dataset %s, mass case %s, mass %.6g kg, cg %.4f MAC", m->name, ds, ac.mass.name, ac.mass.mass,
-           hq_aircraft_cg_mac(&ac));
-    for (int e = 0; e < m->nengines; e++)
-      if ((ac.engine_failed >> e) & 1) printf(", engine %s failed", m->engines[e].name);
-    printf(")\ncondition: %s, TAS %.6g m/s", hq_trim_kind_name(t.kind), vt);
-    if (c.have_cas) printf(" (CAS %.6g m/s, ISA)", c.cas);
-    printf(", altitude %.6g m, gamma %.6g deg", t.altitude, t.gamma * DEG);
-    if (!isnan(t.bank)) printf(", bank %.6g deg", t.bank * DEG);
-    if (!isnan(t.turn_rate)) printf(", turn rate %.6g deg/s", t.turn_rate * DEG);
-    if (!isnan(t.load_factor)) printf(", load factor %.6g", t.load_factor);
-    if (!isnan(t.beta)) printf(", beta %.6g deg", t.beta * DEG);
-    printf("\n");
-    if (stall && s == HQ_OK) {
-      printf("lowest trimmable speed: TAS %.6g m/s", st->speed);
-      if (c.have_cas) printf(" (CAS %.6g m/s, ISA)", c.cas);
-      printf("; not trimmable at %.6g m/s (tolerance %.3g m/s): %s\n", st->speed_fail, tol, st->below.reason);
-      printf("search: %d trims, %d model evaluations; the trim at the lowest speed:\n", st->trims, st->evaluations);
-    }
-    if (!stall || s == HQ_OK) print_result(&c, res);
-  }
-  if (s) rc = hq_cli_fail(&d);
-  free(resp);
-  free(stp);
+  c.res = res;
+  c.st = st;
+  c.vt = o.stall && c.s == HQ_OK ? st->speed : t.vt;
+  c.have_cas = have_isa && hq_atmos_convert(&isa, HQ_AIRSPEED_TAS, c.vt, HQ_AIRSPEED_CAS, &c.cas, NULL) == HQ_OK;
+  if (o.json) print_json(&c);
+  else print_text(&c);
+  if (c.s) rc = hq_cli_fail(&d);
+  free(res);
+  free(st);
 done:
   hq_trim_free(p);
   hq_model_free(m);
