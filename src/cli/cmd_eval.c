@@ -53,6 +53,90 @@ static void print_vec3(const char *label, const double *v, const char *unit)
   printf("%-16s %14.8g %14.8g %14.8g  %s\n", label, v[0], v[1], v[2], unit);
 }
 
+static const char *const coef_names[6] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
+
+static void print_json(const hq_model *m, const hq_aircraft *ac, const hq_outputs *y, const double *xdot)
+{
+  const char *const *cn = coef_names;
+  hq_json j;
+  hq_json_init(&j, stdout);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "air");
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "vt"); hq_json_quantity(&j, y->air.vt, "m/s");
+  hq_json_key(&j, "mach"); hq_json_number(&j, y->air.mach);
+  hq_json_key(&j, "qbar"); hq_json_quantity(&j, y->air.qbar, "Pa");
+  hq_json_key(&j, "rho"); hq_json_quantity(&j, y->air.rho, "kg/m^3");
+  hq_json_key(&j, "alpha"); hq_json_quantity(&j, y->air.alpha * DEG, "deg");
+  hq_json_key(&j, "beta"); hq_json_quantity(&j, y->air.beta * DEG, "deg");
+  hq_json_end_object(&j);
+  hq_json_key(&j, "coefficients");
+  hq_json_begin_object(&j);
+  for (int i = 0; i < 6; i++) { hq_json_key(&j, cn[i]); hq_json_number(&j, y->coeff[i]); }
+  hq_json_end_object(&j);
+  const char *axes[3] = {"x", "y", "z"};
+  hq_json_key(&j, "force");
+  hq_json_begin_object(&j);
+  for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y->aero_force[i] + y->thrust_force[i], "N"); }
+  hq_json_end_object(&j);
+  hq_json_key(&j, "moment");
+  hq_json_begin_object(&j);
+  for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y->aero_moment[i] + y->thrust_moment[i], "N*m"); }
+  hq_json_end_object(&j);
+  hq_json_key(&j, "thrust");
+  hq_json_begin_array(&j);
+  for (int e = 0; e < m->nengines; e++) hq_json_quantity(&j, y->thrust[e], "N");
+  hq_json_end_array(&j);
+  hq_json_key(&j, "load_factor");
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "nx"); hq_json_number(&j, y->nx);
+  hq_json_key(&j, "ny"); hq_json_number(&j, y->ny);
+  hq_json_key(&j, "nz"); hq_json_number(&j, y->nz);
+  hq_json_end_object(&j);
+  hq_json_key(&j, "xdot");
+  hq_json_begin_object(&j);
+  for (int i = 0; i < ac->nx; i++) {
+    char name[HQ_NAME_MAX + 16], unit[40];
+    const char *su;
+    hq_aircraft_state_name(ac, i, name, sizeof name, &su);
+    snprintf(unit, sizeof unit, "%s%s/s", su[0] ? su : "1", "");
+    hq_json_key(&j, name);
+    hq_json_quantity(&j, xdot[i], unit);
+  }
+  hq_json_end_object(&j);
+  hq_json_key(&j, "tables_out_of_range"); hq_json_bool(&j, y->range_flags != 0);
+  hq_json_end_object(&j);
+  hq_json_finish(&j);
+}
+
+static void print_text(const hq_model *m, const hq_aircraft *ac, const hq_outputs *y, const double *xdot)
+{
+  const char *const *cn = coef_names;
+  printf("model %s, dataset %s, mass case %s (mass %.6g kg, cg %.4f MAC)\n", m->name, m->datasets[ac->dataset].name,
+         ac->mass.name, ac->mass.mass, hq_aircraft_cg_mac(ac));
+  printf("air: VT %.8g m/s, Mach %.6g, qbar %.8g Pa, rho %.6g kg/m^3, alpha %.6g deg, beta %.6g deg\n", y->air.vt,
+         y->air.mach, y->air.qbar, y->air.rho, y->air.alpha * DEG, y->air.beta * DEG);
+  printf("coefficients about the CG (body axes):\n");
+  for (int i = 0; i < 6; i++) printf("  %-3s %+.10f\n", cn[i], y->coeff[i]);
+  print_vec3("aero force", y->aero_force, "N");
+  print_vec3("aero moment", y->aero_moment, "N*m");
+  print_vec3("thrust force", y->thrust_force, "N");
+  print_vec3("thrust moment", y->thrust_moment, "N*m");
+  for (int e = 0; e < m->nengines; e++)
+    printf("engine %-10s thrust %.8g N, state %.6g%s\n", m->engines[e].name, y->thrust[e], y->power[e],
+           (ac->engine_failed >> e) & 1 ? " (failed)" : "");
+  printf("load factors: nx %.6g, ny %.6g, nz %.6g g; gamma %.6g deg\n", y->nx, y->ny, y->nz, y->gamma * DEG);
+  if (y->range_flags) printf("note: table '%s' (and maybe others) was evaluated outside its breakpoints\n",
+                            m->tables[y->range_table].name);
+  printf("state derivative:\n");
+  for (int i = 0; i < ac->nx; i++) {
+    char name[HQ_NAME_MAX + 16];
+    const char *su;
+    hq_aircraft_state_name(ac, i, name, sizeof name, &su);
+    printf("  d(%s)/dt = %+.10g %s/s\n", name, xdot[i], su[0] ? su : "1");
+  }
+}
+
 int hq_cmd_eval(int argc, char **argv)
 {
   const char *path = NULL;
@@ -141,82 +225,8 @@ int hq_cmd_eval(int argc, char **argv)
     rc = hq_cli_fail(&d);
     goto done;
   }
-  static const char *cn[6] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
-  if (json) {
-    hq_json j;
-    hq_json_init(&j, stdout);
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "air");
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "vt"); hq_json_quantity(&j, y.air.vt, "m/s");
-    hq_json_key(&j, "mach"); hq_json_number(&j, y.air.mach);
-    hq_json_key(&j, "qbar"); hq_json_quantity(&j, y.air.qbar, "Pa");
-    hq_json_key(&j, "rho"); hq_json_quantity(&j, y.air.rho, "kg/m^3");
-    hq_json_key(&j, "alpha"); hq_json_quantity(&j, y.air.alpha * DEG, "deg");
-    hq_json_key(&j, "beta"); hq_json_quantity(&j, y.air.beta * DEG, "deg");
-    hq_json_end_object(&j);
-    hq_json_key(&j, "coefficients");
-    hq_json_begin_object(&j);
-    for (int i = 0; i < 6; i++) { hq_json_key(&j, cn[i]); hq_json_number(&j, y.coeff[i]); }
-    hq_json_end_object(&j);
-    const char *axes[3] = {"x", "y", "z"};
-    hq_json_key(&j, "force");
-    hq_json_begin_object(&j);
-    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero_force[i] + y.thrust_force[i], "N"); }
-    hq_json_end_object(&j);
-    hq_json_key(&j, "moment");
-    hq_json_begin_object(&j);
-    for (int i = 0; i < 3; i++) { hq_json_key(&j, axes[i]); hq_json_quantity(&j, y.aero_moment[i] + y.thrust_moment[i], "N*m"); }
-    hq_json_end_object(&j);
-    hq_json_key(&j, "thrust");
-    hq_json_begin_array(&j);
-    for (int e = 0; e < m->nengines; e++) hq_json_quantity(&j, y.thrust[e], "N");
-    hq_json_end_array(&j);
-    hq_json_key(&j, "load_factor");
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "nx"); hq_json_number(&j, y.nx);
-    hq_json_key(&j, "ny"); hq_json_number(&j, y.ny);
-    hq_json_key(&j, "nz"); hq_json_number(&j, y.nz);
-    hq_json_end_object(&j);
-    hq_json_key(&j, "xdot");
-    hq_json_begin_object(&j);
-    for (int i = 0; i < ac.nx; i++) {
-      char name[HQ_NAME_MAX + 16], unit[40];
-      const char *su;
-      hq_aircraft_state_name(&ac, i, name, sizeof name, &su);
-      snprintf(unit, sizeof unit, "%s%s/s", su[0] ? su : "1", "");
-      hq_json_key(&j, name);
-      hq_json_quantity(&j, xdot[i], unit);
-    }
-    hq_json_end_object(&j);
-    hq_json_key(&j, "tables_out_of_range"); hq_json_bool(&j, y.range_flags != 0);
-    hq_json_end_object(&j);
-    hq_json_finish(&j);
-  } else {
-    printf("model %s, dataset %s, mass case %s (mass %.6g kg, cg %.4f MAC)\n", m->name, m->datasets[ac.dataset].name,
-           ac.mass.name, ac.mass.mass, hq_aircraft_cg_mac(&ac));
-    printf("air: VT %.8g m/s, Mach %.6g, qbar %.8g Pa, rho %.6g kg/m^3, alpha %.6g deg, beta %.6g deg\n", y.air.vt,
-           y.air.mach, y.air.qbar, y.air.rho, y.air.alpha * DEG, y.air.beta * DEG);
-    printf("coefficients about the CG (body axes):\n");
-    for (int i = 0; i < 6; i++) printf("  %-3s %+.10f\n", cn[i], y.coeff[i]);
-    print_vec3("aero force", y.aero_force, "N");
-    print_vec3("aero moment", y.aero_moment, "N*m");
-    print_vec3("thrust force", y.thrust_force, "N");
-    print_vec3("thrust moment", y.thrust_moment, "N*m");
-    for (int e = 0; e < m->nengines; e++)
-      printf("engine %-10s thrust %.8g N, state %.6g%s\n", m->engines[e].name, y.thrust[e], y.power[e],
-             (ac.engine_failed >> e) & 1 ? " (failed)" : "");
-    printf("load factors: nx %.6g, ny %.6g, nz %.6g g; gamma %.6g deg\n", y.nx, y.ny, y.nz, y.gamma * DEG);
-    if (y.range_flags) printf("note: table '%s' (and maybe others) was evaluated outside its breakpoints\n",
-                              m->tables[y.range_table].name);
-    printf("state derivative:\n");
-    for (int i = 0; i < ac.nx; i++) {
-      char name[HQ_NAME_MAX + 16];
-      const char *su;
-      hq_aircraft_state_name(&ac, i, name, sizeof name, &su);
-      printf("  d(%s)/dt = %+.10g %s/s\n", name, xdot[i], su[0] ? su : "1");
-    }
-  }
+  if (json) print_json(m, &ac, &y, xdot);
+  else print_text(m, &ac, &y, xdot);
 done:
   hq_model_free(m);
   return rc;
