@@ -64,6 +64,33 @@ static void print_matrix(FILE *f, const char *title, const double *M, const doub
   fprintf(f, "  (largest entry error estimate %.3g)\n", worst);
 }
 
+static void print_text(FILE *f, const hq_model *m, const hq_trim_target *t, hq_trim_verdict verdict,
+                       const hq_linearize_options *lo, const hq_linearization *lin)
+{
+  const hq_statespace *ss = lin->ss;
+  fprintf(f, "linear model of %s at TAS %.6g m/s, altitude %.6g m (%s; %s, %s)\n", m->name, t->vt, t->altitude,
+          hq_trim_verdict_name(verdict), lo->bypass_actuators ? "actuators bypassed" : "with actuator states",
+          lo->steady_engines ? "engines steady" : "with engine states");
+  fprintf(f, "states:");
+  for (size_t i = 0; i < ss->n; i++) fprintf(f, " %s [%s]", ss->x[i].name, ss->x[i].unit);
+  fprintf(f, "\ninputs:");
+  for (size_t i = 0; i < ss->m; i++) fprintf(f, " %s [%s]", ss->u[i].name, ss->u[i].unit);
+  fprintf(f, "\n");
+  print_matrix(f, "A", ss->A, lin->A_err, ss->n, ss->n, ss->x, ss->x);
+  print_matrix(f, "B", ss->B, lin->B_err, ss->n, ss->m, ss->x, ss->u);
+  print_matrix(f, "C", ss->C, lin->C_err, ss->p, ss->n, ss->y, ss->x);
+  print_matrix(f, "D", ss->D, lin->D_err, ss->p, ss->m, ss->y, ss->u);
+  fprintf(f, "%ld model evaluations; %zu column%s flagged unreliable", lin->evaluations, lin->n_unreliable,
+          lin->n_unreliable == 1 ? "" : "s");
+  for (size_t i = 0; i < ss->n; i++)
+    if (lin->x_col[i].flags & (HQ_JAC_INACCURATE | HQ_JAC_KINK))
+      fprintf(f, " %s (%s)", ss->x[i].name, lin->x_col[i].flags & HQ_JAC_KINK ? "kink" : "inaccurate");
+  for (size_t i = 0; i < ss->m; i++)
+    if (lin->u_col[i].flags & (HQ_JAC_INACCURATE | HQ_JAC_KINK))
+      fprintf(f, " %s (%s)", ss->u[i].name, lin->u_col[i].flags & HQ_JAC_KINK ? "kink" : "inaccurate");
+  fprintf(f, "\n");
+}
+
 int hq_cmd_linearize(int argc, char **argv)
 {
   const char *path = NULL, *states = "full", *inputs = "pilot", *outputs = NULL, *format = "text", *outfile = NULL;
@@ -153,29 +180,7 @@ int hq_cmd_linearize(int argc, char **argv)
   if (strcmp(format, "json") == 0) st = hq_linearization_write_json(lin, f, &d);
   else if (strcmp(format, "csv") == 0) st = hq_statespace_write_csv(ss, f, &d);
   else if (strcmp(format, "octave") == 0) st = hq_statespace_write_octave(ss, f, &d);
-  else {
-    fprintf(f, "linear model of %s at TAS %.6g m/s, altitude %.6g m (%s; %s, %s)\n", m->name, t.vt, t.altitude,
-            hq_trim_verdict_name(res->verdict), lo.bypass_actuators ? "actuators bypassed" : "with actuator states",
-            lo.steady_engines ? "engines steady" : "with engine states");
-    fprintf(f, "states:");
-    for (size_t i = 0; i < ss->n; i++) fprintf(f, " %s [%s]", ss->x[i].name, ss->x[i].unit);
-    fprintf(f, "\ninputs:");
-    for (size_t i = 0; i < ss->m; i++) fprintf(f, " %s [%s]", ss->u[i].name, ss->u[i].unit);
-    fprintf(f, "\n");
-    print_matrix(f, "A", ss->A, lin->A_err, ss->n, ss->n, ss->x, ss->x);
-    print_matrix(f, "B", ss->B, lin->B_err, ss->n, ss->m, ss->x, ss->u);
-    print_matrix(f, "C", ss->C, lin->C_err, ss->p, ss->n, ss->y, ss->x);
-    print_matrix(f, "D", ss->D, lin->D_err, ss->p, ss->m, ss->y, ss->u);
-    fprintf(f, "%ld model evaluations; %zu column%s flagged unreliable", lin->evaluations, lin->n_unreliable,
-            lin->n_unreliable == 1 ? "" : "s");
-    for (size_t i = 0; i < ss->n; i++)
-      if (lin->x_col[i].flags & (HQ_JAC_INACCURATE | HQ_JAC_KINK))
-        fprintf(f, " %s (%s)", ss->x[i].name, lin->x_col[i].flags & HQ_JAC_KINK ? "kink" : "inaccurate");
-    for (size_t i = 0; i < ss->m; i++)
-      if (lin->u_col[i].flags & (HQ_JAC_INACCURATE | HQ_JAC_KINK))
-        fprintf(f, " %s (%s)", ss->u[i].name, lin->u_col[i].flags & HQ_JAC_KINK ? "kink" : "inaccurate");
-    fprintf(f, "\n");
-  }
+  else print_text(f, m, &t, res->verdict, &lo, lin);
   if (outfile) {
     if (st) hq_atomic_abort(&af);
     else st = hq_atomic_commit(&af, &d);
