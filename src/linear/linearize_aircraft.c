@@ -58,6 +58,7 @@ struct hq_linearizer {
   hq_jac_column *info;
   hq_statespace *ss;
   double *Aerr, *Berr, *Cerr, *Derr, *x0, *u0, *xdot0, *y0;
+  double *numbers;      /* the block that u_scale ... y0 are carved from */
   hq_linearization res;
   hq_aircraft acw;      /* evaluation aircraft, set per eval */
   long nevals;
@@ -79,26 +80,11 @@ void hq_linearizer_free(hq_linearizer *L)
 {
   if (!L) return;
   free(L->eff);
+  free(L->numbers);
   free(L->cols);
   free(L->out_code);
-  free(L->u_scale);
-  free(L->step_fixed);
   free(L->col_unit);
-  free(L->steps);
-  free(L->z0);
-  free(L->J);
-  free(L->Jerr);
-  free(L->f0);
-  free(L->xdot_full);
   free(L->info);
-  free(L->Aerr);
-  free(L->Berr);
-  free(L->Cerr);
-  free(L->Derr);
-  free(L->x0);
-  free(L->u0);
-  free(L->xdot0);
-  free(L->y0);
   hq_jacobian_free(L->jw);
   hq_statespace_free(L->ss);
   free(L);
@@ -204,32 +190,229 @@ static int keep_input_in_partition(int cls, hq_lin_partition part)
   return cls != HQ_SC_PITCH_CONTROL && cls != HQ_SC_ENGINE;
 }
 
+static hq_status check_options(const hq_aircraft *ac, const hq_linearize_options *opt, hq_diag *d)
+{
+  if (!ac || !ac->model) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: no aircraft");
+  if (opt->partition < HQ_LIN_FULL || opt->partition > HQ_LIN_LATERAL ||
+      (opt->input_kind != HQ_LIN_PILOT_INPUTS && opt->input_kind != HQ_LIN_EFFECTOR_INPUTS))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: unknown partition or input kind");
+  if (opt->states && opt->n_states == 0) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: an empty list of states");
+  if ((opt->n_steps && (!opt->step_names || !opt->step_values)) || (opt->n_outputs && !opt->outputs) ||
+      (opt->n_inputs && !opt->inputs))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: a name list with a count but no array");
+  return HQ_OK;
+}
+
+/* What the columns are chosen from (set-up only): the states of the evaluation layout and
+ * the inputs, with the selection made from them. */
+typedef struct {
+  cand *sc, *ic;
+  int ncs, nci;
+  int *sel_x, *sel_u;
+} lin_candidates;
+
+static void candidates_free(lin_candidates *c)
+{
+  free(c->sc);
+  free(c->ic);
+  free(c->sel_x);
+  free(c->sel_u);
+}
+
+static hq_status list_candidates(const hq_linearizer *L, const hq_aircraft *ac, const hq_linearize_options *opt,
+                                 lin_candidates *c, hq_diag *d)
+{
+  const hq_model *m = ac->model;
+  hq_aircraft tmpl;
+  make_eval_aircraft(L, ac, &tmpl);
+  tmpl.model = m; /* names from the real model */
+  c->ncs = L->nxs;
+  c->nci = 0;
+  c->sc = hq_zalloc((size_t)c->ncs, sizeof *c->sc);
+  c->ic = hq_zalloc((size_t)(m->neffectors + m->ninputs), sizeof *c->ic);
+  c->sel_x = hq_zalloc((size_t)c->ncs + opt->n_states, sizeof *c->sel_x);
+  c->sel_u = hq_zalloc((size_t)(m->neffectors + m->ninputs) + opt->n_inputs, sizeof *c->sel_u);
+  if (!c->sc || !c->ic || !c->sel_x || !c->sel_u) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "linearize: out of memory");
+  for (int i = 0; i < c->ncs; i++) {
+    cand *s = &c->sc[i];
+    hq_aircraft_state_name(&tmpl, i, s->name, sizeof s->name, &s->unit);
+    s->z = (size_t)i;
+    s->group = 0;
+    for (int e = 0; e < m->nengines; e++)
+      if (L->eng_state[e] == i) s->group = 1;
+    if (i >= HQ_X_NRIGID && s->group == 0) s->group = 2;
+    s->cls = (int)hq_statespace_class(s->name);
+  }
+  if (L->effector_mode)
+    for (int k = 0; k < m->neffectors; k++, c->nci++) {
+      snprintf(c->ic[c->nci].name, sizeof c->ic[c->nci].name, "%s", m->effectors[k].name);
+      c->ic[c->nci].unit = "rad";
+      c->ic[c->nci].z = (size_t)L->eff_state[k];
+    }
+  for (int i = 0; i < m->ninputs; i++) {
+    if (L->effector_mode && !m->inputs[i].is_throttle) continue;
+    cand *in = &c->ic[c->nci++];
+    hq_aircraft_input_name(ac, i, in->name, sizeof in->name, &in->unit);
+    in->z = (size_t)(L->nxe + i);
+  }
+  for (int i = 0; i < c->nci; i++) c->ic[i].cls = (int)hq_statespace_class(c->ic[i].name);
+  return HQ_OK;
+}
+
+/* The states and inputs linearized: named, or a partition's. */
+static hq_status select_columns(const hq_linearize_options *opt, lin_candidates *c, size_t *n, size_t *mm, hq_diag *d)
+{
+  hq_status st;
+  *n = *mm = 0;
+  if (opt->states) {
+    if ((st = pick(c->sc, c->ncs, opt->states, opt->n_states, "state", c->sel_x, n, d))) return st;
+  } else if (opt->partition == HQ_LIN_FULL) {
+    for (int i = 0; i < c->ncs; i++) c->sel_x[(*n)++] = i;
+  } else {
+    static const char *const lon[] = {"VT", "alpha", "theta", "q"}, *const lat[] = {"beta", "phi", "p", "r"};
+    const char *const *core = opt->partition == HQ_LIN_LONGITUDINAL ? lon : lat;
+    const char *posname = opt->partition == HQ_LIN_LONGITUDINAL ? "altitude" : "psi";
+    for (int j = 0; j < 4; j++) c->sel_x[(*n)++] = find_cand(c->sc, c->ncs, core[j]);
+    if (opt->add_position) c->sel_x[(*n)++] = find_cand(c->sc, c->ncs, posname);
+    for (int i = HQ_X_NRIGID; i < c->ncs; i++)
+      if (keep_state_in_partition(&c->sc[i], opt->partition)) c->sel_x[(*n)++] = i;
+  }
+  if (opt->inputs) {
+    if ((st = pick(c->ic, c->nci, opt->inputs, opt->n_inputs, "input", c->sel_u, mm, d))) return st;
+  } else {
+    for (int i = 0; i < c->nci; i++)
+      if (opt->states || opt->partition == HQ_LIN_FULL || keep_input_in_partition(c->ic[i].cls, opt->partition))
+        c->sel_u[(*mm)++] = i;
+  }
+  return HQ_OK;
+}
+
+/* Every array of the evaluation, sized for n states, m inputs and p outputs: the numbers in
+ * one block (carved below), the rest each its own. */
+static hq_status alloc_workspace(hq_linearizer *L, size_t n, size_t mm, size_t p, hq_diag *d)
+{
+  size_t nc = n + mm;
+  L->n = n;
+  L->m = mm;
+  L->p = p;
+  L->nf = n + p;
+  const size_t len[] = {mm, nc, nc, L->nz, L->nf * nc, L->nf * nc, L->nf, (size_t)L->nxe,
+                        n * n, n * mm, p * n, p * mm, n, mm, n, p};
+  double **dst[] = {&L->u_scale, &L->step_fixed, &L->steps, &L->z0, &L->J, &L->Jerr, &L->f0, &L->xdot_full,
+                    &L->Aerr, &L->Berr, &L->Cerr, &L->Derr, &L->x0, &L->u0, &L->xdot0, &L->y0};
+  size_t total = 0;
+  for (size_t i = 0; i < sizeof len / sizeof len[0]; i++) total += len[i];
+  L->numbers = hq_zalloc(total, sizeof *L->numbers);
+  L->cols = hq_zalloc(nc, sizeof *L->cols);
+  L->out_code = hq_zalloc(p, sizeof *L->out_code);
+  L->col_unit = hq_zalloc(nc, sizeof *L->col_unit);
+  L->info = hq_zalloc(nc, sizeof *L->info);
+  L->ss = hq_statespace_alloc(n, mm, p);
+  L->jw = hq_jacobian_alloc(L->nz, L->nf);
+  if (!L->numbers || !L->cols || !L->out_code || !L->col_unit || !L->info || !L->ss || !L->jw)
+    return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "linearize: out of memory");
+  double *next = L->numbers;
+  for (size_t i = 0; i < sizeof len / sizeof len[0]; i++) {
+    *dst[i] = next;
+    next += len[i];
+  }
+  return HQ_OK;
+}
+
+/* The selected states and inputs as columns: their place in z, unit and name. */
+static hq_status name_columns(hq_linearizer *L, const hq_linearize_options *opt, const lin_candidates *c, hq_diag *d)
+{
+  hq_status st;
+  size_t n = L->n;
+  for (size_t i = 0; i < n; i++) {
+    const cand *s = &c->sc[c->sel_x[i]];
+    L->cols[i] = s->z;
+    L->col_unit[i] = s->unit;
+    if ((st = hq_statespace_set_name(L->ss, HQ_SS_STATE, i, s->name, s->unit, d))) return st;
+  }
+  for (size_t j = 0; j < L->m; j++) {
+    const cand *in = &c->ic[c->sel_u[j]];
+    L->cols[n + j] = in->z;
+    L->col_unit[n + j] = in->unit;
+    int deg = opt->per_degree && strcmp(in->unit, "rad") == 0;
+    L->u_scale[j] = deg ? DEG : 1.0;
+    if ((st = hq_statespace_set_name(L->ss, HQ_SS_INPUT, j, in->name, deg ? "deg" : in->unit, d))) return st;
+  }
+  return HQ_OK;
+}
+
+/* Each output: a derived output of the dynamics' table, or a state. */
+static hq_status resolve_outputs(hq_linearizer *L, const hq_linearize_options *opt, const lin_candidates *c, hq_diag *d)
+{
+  for (size_t o = 0; o < L->p; o++) {
+    const char *name = opt->outputs[o];
+    if (!name) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: output name %zu is NULL", o);
+    int k = hq_output_find(name);
+    const char *unit;
+    hq_status st;
+    if (k >= 0) {
+      L->out_code[o] = DERIVED_CODE(k);
+      unit = hq_output_unit((hq_output)k);
+    } else if ((k = find_cand(c->sc, c->ncs, name)) >= 0) {
+      L->out_code[o] = k;
+      unit = c->sc[k].unit;
+    } else {
+      char list[256];
+      hq_output_list(list, sizeof list);
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: no output named '%s' (outputs: %s, or a state name)", name,
+                         list);
+    }
+    if ((st = hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, unit, d))) return st;
+    for (size_t q = 0; q < o; q++)
+      if (strcmp(opt->outputs[q], name) == 0)
+        return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: output '%s' listed twice", name);
+  }
+  return HQ_OK;
+}
+
+/* Steps given for some states or inputs, instead of the default of their unit. */
+static hq_status resolve_steps(hq_linearizer *L, const hq_linearize_options *opt, hq_diag *d)
+{
+  for (size_t s = 0; s < opt->n_steps; s++) {
+    const char *name = opt->step_names[s];
+    double v = opt->step_values[s];
+    long k = name ? hq_statespace_find(L->ss, HQ_SS_STATE, name) : -1;
+    long j = name && k < 0 ? hq_statespace_find(L->ss, HQ_SS_INPUT, name) : -1;
+    if (k < 0 && j < 0)
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: step for '%s', which is no selected state or input",
+                         name ? name : "(null)");
+    if (!(v > 0) || !isfinite(v))
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: step for '%s' must be positive and finite", name);
+    L->step_fixed[k >= 0 ? (size_t)k : L->n + (size_t)j] = v;
+  }
+  L->step_scale = opt->step_scale > 0 ? opt->step_scale : 1.0;
+  L->jac = opt->jac;
+  return HQ_OK;
+}
+
+/* The result points into the linearizer's arrays. */
+static void wire_result(hq_linearizer *L)
+{
+  L->res.ss = L->ss;
+  L->res.A_err = L->Aerr;
+  L->res.B_err = L->Berr;
+  L->res.C_err = L->Cerr;
+  L->res.D_err = L->Derr;
+  L->res.x_col = L->info;
+  L->res.u_col = L->info + L->n;
+  L->res.x0 = L->x0;
+  L->res.u0 = L->u0;
+  L->res.xdot0 = L->xdot0;
+  L->res.y0 = L->y0;
+}
+
 hq_linearizer *hq_linearizer_alloc(const hq_aircraft *ac, const hq_linearize_options *opt, hq_diag *d)
 {
   static const hq_linearize_options defaults;
   if (!opt) opt = &defaults;
-  if (!ac || !ac->model) {
-    hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: no aircraft");
-    return NULL;
-  }
-  if (opt->partition < HQ_LIN_FULL || opt->partition > HQ_LIN_LATERAL ||
-      (opt->input_kind != HQ_LIN_PILOT_INPUTS && opt->input_kind != HQ_LIN_EFFECTOR_INPUTS)) {
-    hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: unknown partition or input kind");
-    return NULL;
-  }
-  if (opt->states && opt->n_states == 0) {
-    hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: an empty list of states");
-    return NULL;
-  }
-  if ((opt->n_steps && (!opt->step_names || !opt->step_values)) || (opt->n_outputs && !opt->outputs) ||
-      (opt->n_inputs && !opt->inputs)) {
-    hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: a name list with a count but no array");
-    return NULL;
-  }
+  if (check_options(ac, opt, d)) return NULL;
   hq_linearizer *L = calloc(1, sizeof *L);
-  cand *sc = NULL, *ic = NULL;
-  int *sel_x = NULL, *sel_u = NULL;
-  if (!L) goto oom;
+  if (!L) { hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "linearize: out of memory"); return NULL; }
   const hq_model *m = ac->model;
   L->model = m;
   L->ac_nx = ac->nx;
@@ -237,182 +420,21 @@ hq_linearizer *hq_linearizer_alloc(const hq_aircraft *ac, const hq_linearize_opt
   L->effector_mode = opt->input_kind == HQ_LIN_EFFECTOR_INPUTS;
   L->bypass = opt->bypass_actuators || L->effector_mode;
   L->steady = opt->steady_engines;
-  if (build_layout(L, ac, d)) goto fail;
-
-  /* candidates: states of the evaluation layout, then inputs */
-  hq_aircraft tmpl;
-  make_eval_aircraft(L, ac, &tmpl);
-  tmpl.model = m; /* names from the real model */
-  int ncs = L->nxs, nci = 0;
-  sc = hq_zalloc((size_t)ncs, sizeof *sc);
-  ic = hq_zalloc((size_t)(m->neffectors + m->ninputs), sizeof *ic);
-  sel_x = hq_zalloc((size_t)ncs + opt->n_states, sizeof *sel_x);
-  sel_u = hq_zalloc((size_t)(m->neffectors + m->ninputs) + opt->n_inputs, sizeof *sel_u);
-  if (!sc || !ic || !sel_x || !sel_u) goto oom;
-  for (int i = 0; i < ncs; i++) {
-    hq_aircraft_state_name(&tmpl, i, sc[i].name, sizeof sc[i].name, &sc[i].unit);
-    sc[i].z = (size_t)i;
-    sc[i].group = 0;
-    for (int e = 0; e < m->nengines; e++)
-      if (L->eng_state[e] == i) sc[i].group = 1;
-    if (i >= HQ_X_NRIGID && sc[i].group == 0) sc[i].group = 2;
-    sc[i].cls = (int)hq_statespace_class(sc[i].name);
-  }
-  if (L->effector_mode)
-    for (int k = 0; k < m->neffectors; k++, nci++) {
-      snprintf(ic[nci].name, sizeof ic[nci].name, "%s", m->effectors[k].name);
-      ic[nci].unit = "rad";
-      ic[nci].z = (size_t)L->eff_state[k];
-    }
-  for (int i = 0; i < m->ninputs; i++) {
-    if (L->effector_mode && !m->inputs[i].is_throttle) continue;
-    hq_aircraft_input_name(ac, i, ic[nci].name, sizeof ic[nci].name, &ic[nci].unit);
-    ic[nci].z = (size_t)(L->nxe + i);
-    nci++;
-  }
-  for (int i = 0; i < nci; i++) ic[i].cls = (int)hq_statespace_class(ic[i].name);
-
-  /* states */
-  size_t n = 0;
-  if (opt->states) {
-    if (pick(sc, ncs, opt->states, opt->n_states, "state", sel_x, &n, d)) goto fail;
-  } else if (opt->partition == HQ_LIN_FULL) {
-    for (int i = 0; i < ncs; i++) sel_x[n++] = i;
-  } else {
-    static const char *const lon[] = {"VT", "alpha", "theta", "q"}, *const lat[] = {"beta", "phi", "p", "r"};
-    const char *const *core = opt->partition == HQ_LIN_LONGITUDINAL ? lon : lat;
-    const char *posname = opt->partition == HQ_LIN_LONGITUDINAL ? "altitude" : "psi";
-    for (int j = 0; j < 4; j++) sel_x[n++] = find_cand(sc, ncs, core[j]);
-    if (opt->add_position) sel_x[n++] = find_cand(sc, ncs, posname);
-    for (int i = HQ_X_NRIGID; i < ncs; i++)
-      if (keep_state_in_partition(&sc[i], opt->partition)) sel_x[n++] = i;
-  }
-  /* inputs */
-  size_t mm = 0;
-  if (opt->inputs) {
-    if (pick(ic, nci, opt->inputs, opt->n_inputs, "input", sel_u, &mm, d)) goto fail;
-  } else {
-    for (int i = 0; i < nci; i++)
-      if (opt->states || opt->partition == HQ_LIN_FULL || keep_input_in_partition(ic[i].cls, opt->partition))
-        sel_u[mm++] = i;
-  }
-  size_t p = opt->outputs ? opt->n_outputs : 0;
-  L->n = n;
-  L->m = mm;
-  L->p = p;
+  lin_candidates c = {0};
+  size_t n, mm;
+  hq_status s;
+  if ((s = build_layout(L, ac, d)) || (s = list_candidates(L, ac, opt, &c, d)) ||
+      (s = select_columns(opt, &c, &n, &mm, d)))
+    goto fail;
   L->nz = (size_t)L->nxe + (size_t)m->ninputs;
-  L->nf = n + p;
-  L->cols = hq_zalloc(n + mm, sizeof *L->cols);
-  L->out_code = hq_zalloc(p, sizeof *L->out_code);
-  L->u_scale = hq_zalloc(mm, sizeof *L->u_scale);
-  L->step_fixed = hq_zalloc(n + mm, sizeof *L->step_fixed);
-  L->col_unit = hq_zalloc(n + mm, sizeof *L->col_unit);
-  L->steps = hq_zalloc(n + mm, sizeof *L->steps);
-  L->z0 = hq_zalloc(L->nz, sizeof *L->z0);
-  L->J = hq_zalloc(L->nf * (n + mm), sizeof *L->J);
-  L->Jerr = hq_zalloc(L->nf * (n + mm), sizeof *L->Jerr);
-  L->f0 = hq_zalloc(L->nf, sizeof *L->f0);
-  L->xdot_full = hq_zalloc((size_t)L->nxe, sizeof *L->xdot_full);
-  L->info = hq_zalloc(n + mm, sizeof *L->info);
-  L->Aerr = hq_zalloc(n * n, sizeof(double));
-  L->Berr = hq_zalloc(n * mm, sizeof(double));
-  L->Cerr = hq_zalloc(p * n, sizeof(double));
-  L->Derr = hq_zalloc(p * mm, sizeof(double));
-  L->x0 = hq_zalloc(n, sizeof(double));
-  L->u0 = hq_zalloc(mm, sizeof(double));
-  L->xdot0 = hq_zalloc(n, sizeof(double));
-  L->y0 = hq_zalloc(p, sizeof(double));
-  L->ss = hq_statespace_alloc(n, mm, p);
-  L->jw = hq_jacobian_alloc(L->nz, L->nf);
-  if (!L->cols || !L->out_code || !L->u_scale || !L->step_fixed || !L->col_unit || !L->steps || !L->z0 || !L->J || !L->Jerr ||
-      !L->f0 || !L->xdot_full || !L->info || !L->Aerr || !L->Berr || !L->Cerr || !L->Derr || !L->x0 || !L->u0 ||
-      !L->xdot0 || !L->y0 || !L->ss || !L->jw)
-    goto oom;
-  for (size_t i = 0; i < n; i++) {
-    const cand *c = &sc[sel_x[i]];
-    L->cols[i] = c->z;
-    L->col_unit[i] = c->unit;
-    if (hq_statespace_set_name(L->ss, HQ_SS_STATE, i, c->name, c->unit, d)) goto fail;
-  }
-  for (size_t j = 0; j < mm; j++) {
-    const cand *c = &ic[sel_u[j]];
-    L->cols[n + j] = c->z;
-    L->col_unit[n + j] = c->unit;
-    int deg = opt->per_degree && strcmp(c->unit, "rad") == 0;
-    L->u_scale[j] = deg ? DEG : 1.0;
-    if (hq_statespace_set_name(L->ss, HQ_SS_INPUT, j, c->name, deg ? "deg" : c->unit, d)) goto fail;
-  }
-  for (size_t o = 0; o < p; o++) {
-    const char *name = opt->outputs[o];
-    if (!name) {
-      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: output name %zu is NULL", o);
-      goto fail;
-    }
-    int found = 0, k = hq_output_find(name);
-    if (k >= 0) {
-      L->out_code[o] = DERIVED_CODE(k);
-      found = 1;
-      if (hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, hq_output_unit((hq_output)k), d)) goto fail;
-    }
-    k = found ? -1 : find_cand(sc, ncs, name);
-    if (k >= 0) {
-      L->out_code[o] = k;
-      found = 1;
-      if (hq_statespace_set_name(L->ss, HQ_SS_OUTPUT, o, name, sc[k].unit, d)) goto fail;
-    }
-    if (!found) {
-      char list[256];
-      hq_output_list(list, sizeof list);
-      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: no output named '%s' (outputs: %s, or a state name)", name, list);
-      goto fail;
-    }
-    for (size_t q = 0; q < o; q++)
-      if (strcmp(opt->outputs[q], name) == 0) {
-        hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: output '%s' listed twice", name);
-        goto fail;
-      }
-  }
-  for (size_t s = 0; s < opt->n_steps; s++) {
-    const char *name = opt->step_names[s];
-    double v = opt->step_values[s];
-    long k = name ? hq_statespace_find(L->ss, HQ_SS_STATE, name) : -1;
-    long j = name && k < 0 ? hq_statespace_find(L->ss, HQ_SS_INPUT, name) : -1;
-    if (k < 0 && j < 0) {
-      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: step for '%s', which is no selected state or input",
-                  name ? name : "(null)");
-      goto fail;
-    }
-    if (!(v > 0) || !isfinite(v)) {
-      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "linearize: step for '%s' must be positive and finite", name);
-      goto fail;
-    }
-    L->step_fixed[k >= 0 ? (size_t)k : n + (size_t)j] = v;
-  }
-  L->step_scale = opt->step_scale > 0 ? opt->step_scale : 1.0;
-  L->jac = opt->jac;
-  L->res.ss = L->ss;
-  L->res.A_err = L->Aerr;
-  L->res.B_err = L->Berr;
-  L->res.C_err = L->Cerr;
-  L->res.D_err = L->Derr;
-  L->res.x_col = L->info;
-  L->res.u_col = L->info + n;
-  L->res.x0 = L->x0;
-  L->res.u0 = L->u0;
-  L->res.xdot0 = L->xdot0;
-  L->res.y0 = L->y0;
-  free(sc);
-  free(ic);
-  free(sel_x);
-  free(sel_u);
+  if ((s = alloc_workspace(L, n, mm, opt->outputs ? opt->n_outputs : 0, d)) || (s = name_columns(L, opt, &c, d)) ||
+      (s = resolve_outputs(L, opt, &c, d)) || (s = resolve_steps(L, opt, d)))
+    goto fail;
+  wire_result(L);
+  candidates_free(&c);
   return L;
-oom:
-  hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "linearize: out of memory");
 fail:
-  free(sc);
-  free(ic);
-  free(sel_x);
-  free(sel_u);
+  candidates_free(&c);
   hq_linearizer_free(L);
   return NULL;
 }
