@@ -116,10 +116,10 @@ static hq_status manoeuvre_keys(analysis_reader *L, hq_ynode *m, hq_analysis_con
   if (turn > 1) return hq_ynode_error(L->r.doc, m, L->r.d, "a turn is given by one of bank, turn_rate or load_factor");
   if (pu) {
     if ((s = hq_yread_quantity(&L->r, pu, HQ_DIM_NONE, &c->load_factor))) return s;
-    c->manoeuvre = HQ_MANOEUVRE_PULLUP;
-  } else if (turn) c->manoeuvre = HQ_MANOEUVRE_TURN;
-  else if (!isnan(c->beta)) c->manoeuvre = HQ_MANOEUVRE_SIDESLIP;
-  if (!isnan(c->theta) && (c->manoeuvre != HQ_MANOEUVRE_LEVEL || hq_ynode_get(m, "gamma")))
+    c->kind = HQ_TRIM_PULLUP;
+  } else if (turn) c->kind = HQ_TRIM_TURN;
+  else if (!isnan(c->beta)) c->kind = HQ_TRIM_SIDESLIP;
+  if (!isnan(c->theta) && (c->kind != HQ_TRIM_STRAIGHT || hq_ynode_get(m, "gamma")))
     return hq_ynode_error(L->r.doc, hq_ynode_get(m, "theta"), L->r.d,
                           "theta (pitch attitude) is for straight flight without gamma (give one of them)");
   hq_ynode *eo = hq_ynode_get(m, "engine_out");

@@ -14,16 +14,16 @@ void hq_analysis_condition_flight(const hq_model *m, const hq_analysis_condition
   c->altitude = cd->altitude;
   c->gamma = cd->gamma;
   c->theta = cd->theta;
-  switch (cd->manoeuvre) {
-  case HQ_MANOEUVRE_LEVEL: c->kind = HQ_TRIM_STRAIGHT; break;
-  case HQ_MANOEUVRE_TURN:
-    c->kind = HQ_TRIM_TURN;
+  c->kind = cd->kind;   /* the target values each kind uses; the others stay unset */
+  switch (cd->kind) {
+  case HQ_TRIM_STRAIGHT: break;
+  case HQ_TRIM_TURN:
     c->bank = cd->bank;
     c->turn_rate = cd->turn_rate;
     c->load_factor = cd->load_factor;
     break;
-  case HQ_MANOEUVRE_PULLUP: c->kind = HQ_TRIM_PULLUP; c->load_factor = cd->load_factor; break;
-  case HQ_MANOEUVRE_SIDESLIP: c->kind = HQ_TRIM_SIDESLIP; c->beta = cd->beta; break;
+  case HQ_TRIM_PULLUP: c->load_factor = cd->load_factor; break;
+  case HQ_TRIM_SIDESLIP: c->beta = cd->beta; break;
   }
   if (cd->engine_out) c->engines_failed = 1u << (cd->engine_out - 1);
   for (int i = 0; i < cd->nconfig && c->nconfig < HQ_AC_MAX_CONFIG; i++) {

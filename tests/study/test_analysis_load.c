@@ -33,7 +33,7 @@ int main(void)
   CHECK_STR(p[0].id, "h=0 ft TAS=400 ft/s nominal cg=0.3 textbook");
   CHECK_STR(p[n - 1].id, "turn nominal cg=0.3 textbook");
   CHECK(p[n - 1].category == HQ_CAT_A && p[0].category == HQ_CAT_B);
-  CHECK(a->conditions[6].manoeuvre == HQ_MANOEUVRE_TURN);
+  CHECK(a->conditions[6].kind == HQ_TRIM_TURN);
   CHECK_REL(a->conditions[1].speed, 500 * 0.3048, 1e-12, 0);
   free(p);
   hq_analysis_free(a);

@@ -8,6 +8,7 @@
 #include "hqkit/atmos.h"
 #include "hqkit/hq.h"
 #include "hqkit/model.h"
+#include "hqkit/trim.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -15,12 +16,6 @@ extern "C" {
 
 #define HQ_ANALYSIS_MAX_LIST 32
 
-typedef enum {
-  HQ_MANOEUVRE_LEVEL = 0,   /* straight flight at gamma (level when 0) */
-  HQ_MANOEUVRE_TURN,        /* coordinated turn: bank, turn rate or load factor */
-  HQ_MANOEUVRE_PULLUP,      /* steady pull-up at a load factor */
-  HQ_MANOEUVRE_SIDESLIP     /* steady-heading sideslip at beta */
-} hq_manoeuvre;
 
 /* Values a source publishes for a condition (`published:`), compared in the report with what the
  * study flies. NAN / 0 when not given; tol_* is half a unit of the last printed digit. */
@@ -40,7 +35,7 @@ typedef struct {
   double altitude;                /* m */
   double gamma;                   /* rad */
   double theta;                   /* rad, pitch attitude of straight flight instead of gamma; NAN: not given */
-  hq_manoeuvre manoeuvre;
+  hq_trim_kind kind;              /* straight (level when gamma is 0), turn, pull-up, sideslip */
   double bank, turn_rate, load_factor, beta;  /* NAN when not given */
   int engine_out;                 /* 1-based engine, 0 = none */
   int mass_case;                  /* model index, -1: cross with the study's list */
