@@ -537,7 +537,7 @@ static void write_legend(FILE *f, const hq_plot *p, const frame *fr) {
 }
 
 hq_status hq_plot_write(const hq_plot *p, FILE *f, hq_diag *d) {
-  frame fr;
+  frame fr = {0}; /* every field is set by the layout; zeroed for the optimizer's flow analysis */
   int nleg = 0;
   hq_status st = layout(p, &fr, &nleg, d);
   if (st) return st;
