@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Minimal test harness: every check prints where it failed; main returns the failure count.
- * A test program ends with CHECK_DONE(), which prints "N passed, M failed". */
+ * A test program ends with CHECK_DONE(), which prints "N passed, M failed"; a program that ran
+ * no check at all fails too (it tested nothing, e.g. its loop never ran). */
 #ifndef HQKIT_TESTS_CHECK_H
 #define HQKIT_TESTS_CHECK_H
 
@@ -48,6 +49,10 @@ static int check_passed_, check_failed_;
 #define CHECK_DONE()                                                                    \
   do {                                                                                  \
     printf("%s: %d passed, %d failed\n", __FILE__, check_passed_, check_failed_);       \
+    if (check_passed_ + check_failed_ == 0) {                                           \
+      fprintf(stderr, "%s: no check ran\n", __FILE__);                                   \
+      return 1;                                                                         \
+    }                                                                                   \
     return check_failed_ ? 1 : 0;                                                       \
   } while (0)
 

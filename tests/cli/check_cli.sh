@@ -43,4 +43,6 @@ expect 0 "damping ratio zeta" -- "$hq" logdec "$tmp/dr.csv" --signal beta --from
 expect 1 "" -- "$hq" logdec "$tmp/dr.csv" --signal nosuch
 expect 2 "th_badcell.csv:" -- "$hq" logdec tests/signal/data/th_badcell.csv --signal beta
 echo "check_cli: $pass passed, $fail failed"
+# a run that checked nothing tested nothing: a failure too
+[ $((pass + fail)) -gt 0 ] || { echo "check_cli: no check ran"; exit 1; }
 [ "$fail" -eq 0 ]
