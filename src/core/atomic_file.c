@@ -23,7 +23,7 @@ hq_status hq_atomic_open(hq_atomic_file *a, const char *path, hq_diag *d)
   if (!a->f) {
     int e = errno;
     a->tmp[0] = '\0';
-    return hq_diag_set(d, HQ_EIO, path, 0, 0, "cannot create file: %s", strerror(e));
+    return hq_diag_set(d, e == ENOMEM ? HQ_ENOMEM : HQ_EIO, path, 0, 0, "cannot create file: %s", strerror(e));
   }
   return HQ_OK;
 }

@@ -15,7 +15,7 @@ static char *slurp(const char *path, size_t *len, hq_diag *d)
 {
   FILE *f = fopen(path, "rb");
   if (!f) {
-    hq_diag_set(d, HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    hq_diag_set(d, errno == ENOMEM ? HQ_ENOMEM : HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
     return NULL;
   }
   size_t cap = 4096, n = 0;

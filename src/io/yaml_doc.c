@@ -64,6 +64,8 @@ typedef struct {
 static hq_status parse_error(reader *r)
 {
   const yaml_parser_t *p = &r->parser;
+  /* libyaml (a shared library, its allocations are its own) failing to allocate is no syntax error */
+  if (p->error == YAML_MEMORY_ERROR) return hq_diag_set(r->d, HQ_ENOMEM, r->path, 0, 0, "out of memory");
   const char *problem = p->problem ? p->problem : "malformed YAML";
   int line = (int)p->problem_mark.line + 1, col = (int)p->problem_mark.column + 1;
   if (p->context && strstr(problem, "end of stream")) /* an unclosed quote: the end of the file says nothing */
@@ -150,7 +152,7 @@ hq_ydoc *hq_ydoc_read(const char *path, hq_diag *d)
 {
   FILE *f = fopen(path, "rb");
   if (!f) {
-    hq_diag_set(d, HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    hq_diag_set(d, errno == ENOMEM ? HQ_ENOMEM : HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
     return NULL;
   }
   hq_ydoc *doc = calloc(1, sizeof *doc);

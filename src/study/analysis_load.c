@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Analysis file -> hq_analysis (format: analyses/README.md). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -408,6 +409,7 @@ hq_analysis *hq_analysis_load(const char *path, hq_diag *d)
     if ((s = hq_load_scalar(&L, n, "geometry"))) goto fail;
     snprintf(a->geometry_path, sizeof a->geometry_path, "%s%s", n->text[0] == '/' ? "" : dir, n->text);
     FILE *g = fopen(a->geometry_path, "r"); /* read when the report is written; a missing file is an input error now */
+    if (!g && errno == ENOMEM) { s = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); goto fail; }
     if (!g) { s = hq_ynode_error(L.doc, n, d, "geometry: cannot open '%s'", a->geometry_path); goto fail; }
     fclose(g);
   }

@@ -394,7 +394,7 @@ static hq_status read_afile(reader *r, src_line *kw)
 
   FILE *f = fopen(path, "r");
   if (!f)
-    return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col, "cannot open airfoil file \"%s\": %s",
+    return hq_diag_set(r->d, errno == ENOMEM ? HQ_ENOMEM : HQ_EINPUT, r->name, l->line, col, "cannot open airfoil file \"%s\": %s",
                        path, strerror(errno));
   int cap = 128, n = 0, lineno = 0, first_data = 0;
   double *x = malloc((size_t)cap * sizeof *x), *y = malloc((size_t)cap * sizeof *y);
@@ -790,7 +790,7 @@ hq_status hq_avl_read(const char *path, hq_avl **out, hq_diag *d)
 {
   *out = NULL;
   FILE *f = fopen(path, "rb");
-  if (!f) return hq_diag_set(d, HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+  if (!f) return hq_diag_set(d, errno == ENOMEM ? HQ_ENOMEM : HQ_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
   size_t cap = 1 << 16, n = 0;
   char *buf = malloc(cap);
   for (;;) {
