@@ -131,7 +131,10 @@ static hq_status load_from_csv(hq_load *L, hq_ynode *tn, hq_ynode *fn, hq_table 
     goto done;
   }
   if (c->nrow < 2) { s = hq_ynode_error(L->doc, fn, L->d, "%s: at least 2 rows are needed", fn->text); goto done; }
-  t->n[0] = c->nrow; /* already allocated for this count */
+  if (c->nrow != t->n[0]) { /* the table was sized by an earlier read of the file */
+    s = hq_diag_set(L->d, HQ_EIO, path, 0, 0, "the file changed while it was read");
+    goto done;
+  }
   for (int r = 0; r < c->nrow; r++) {
     t->bp[0][r] = hq_csv_at(c, r, 0) * bp_scale[0] + bp_offset[0];
     for (int k = 0; k < nvcol; k++) t->values[(long)r * nvcol + k] = hq_csv_at(c, r, vcol0 + k) * vscale;
@@ -146,6 +149,7 @@ done:
   return s;
 }
 
+/* The number of data rows of a table file; -1 when it cannot be read, -2 when out of memory. */
 static int csv_rows(hq_load *L, hq_ynode *fn)
 {
   char path[1100];
@@ -154,7 +158,7 @@ static int csv_rows(hq_load *L, hq_ynode *fn)
   else snprintf(path, sizeof path, "%s%s", L->dir, fn->text);
   hq_diag sub;
   hq_csv *c = hq_csv_read(path, 0, &sub);
-  if (!c) return -1;
+  if (!c) return sub.status == HQ_ENOMEM ? -2 : -1;
   int n = c->nrow;
   hq_csv_free(c);
   return n;
@@ -214,6 +218,7 @@ static hq_status load_table(hq_load *L, const char *name, hq_ynode *keyn, hq_yno
       if (n[i] < 2) return hq_ynode_error(L->doc, vals, L->d, "at least 2 breakpoints are needed");
     } else if (fn && i == 0) {
       n[0] = csv_rows(L, fn);
+      if (n[0] == -2) return hq_diag_set(L->d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
       if (n[0] < 0) n[0] = 2; /* the CSV read below reports the real problem */
     } else
       return hq_ynode_error(L->doc, b, L->d, "breakpoints of input %d: missing key 'values'%s", i + 1,
