@@ -52,9 +52,9 @@ hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_dia
   hq_status s = HQ_OK;
   if (!p || !x || !y || !labelled) s = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   if (!s) {
-    hq_plot_set_title(p, title);
-    hq_plot_set_labels(p, "y, right [length unit of the .avl]", "x, aft [length unit of the .avl]");
-    hq_plot_set_id(p, "planview");
+    s = hq_plot_set_title(p, title); /* the setters copy their text: out of memory is possible */
+    if (!s) s = hq_plot_set_labels(p, "y, right [length unit of the .avl]", "x, aft [length unit of the .avl]");
+    if (!s) s = hq_plot_set_id(p, "planview");
     hq_plot_set_equal_scale(p, 1);
     hq_plot_set_yflip(p, 1);
   }
@@ -96,6 +96,7 @@ hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_dia
       }
     }
   if (!s) s = hq_plot_write(p, f, d);
+  else if (s == HQ_ENOMEM) hq_diag_set(d, s, NULL, 0, 0, "out of memory"); /* the plot's own statuses carry no message */
   hq_plot_free(p);
   free(x);
   free(y);

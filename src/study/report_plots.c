@@ -118,11 +118,11 @@ hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_stu
   char title[160];
   snprintf(title, sizeof title, "Dutch roll, Class %s, Category %s (MIL-F-8785C Table VI)", hq_criteria_class_name(a->cls),
            hq_criteria_category_name(cat));
-  hq_plot_set_title(p, title);
-  hq_plot_set_labels(p, "wn_d [rad/s]", "zeta_d * wn_d [rad/s]");
+  hq_status st = hq_plot_set_title(p, title); /* the setters copy their text: out of memory is possible */
+  if (!st) st = hq_plot_set_labels(p, "wn_d [rad/s]", "zeta_d * wn_d [rad/s]");
   char id[32];
   snprintf(id, sizeof id, "dr%c", "abc"[cat]);
-  hq_plot_set_id(p, id);
+  if (!st) st = hq_plot_set_id(p, id);
   double wn_hi = 1.0, y_hi = 0.2, y_lo = 0;
   for (int i = 0; i < s->npoints; i++) {
     const hq_point_result *r = &s->results[i];
@@ -140,7 +140,7 @@ hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_stu
   for (int L = 0; L < 3; L++) {
     int n = boundary(a->cls, cat, L, wn_hi, bx, by, 80);
     for (int k = 0; k < n; k++) by[k] = fmin(by[k], y_hi);
-    if (n >= 2) hq_plot_line(p, names[L], bx, by, n);
+    if (n >= 2 && !st) st = hq_plot_line(p, names[L], bx, by, n);
   }
   int first[MAXSERIES], nseries = 0;
   double *x = calloc((size_t)s->npoints + 1, sizeof *x), *y = calloc((size_t)s->npoints + 1, sizeof *y);
@@ -161,13 +161,16 @@ hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_stu
       series_label(a, &s->points[first[k]], label, sizeof label);
       snprintf(full, sizeof full, "%s (linear model)", label);
       /* the nonlinear runs: crosses in their series' colour, one legend entry for all of them */
-      if (pass && !nonlinear++) hq_plot_scatter_color(p, "nonlinear runs (crosses, series colour)", x, y, 0, HQ_MARK_CROSS, 6);
-      hq_plot_scatter_color(p, pass ? NULL : full, x, y, n, pass ? HQ_MARK_CROSS : (hq_marker)(k % (HQ_MARK_NMARKERS - 2)),
-                            k % HQ_PLOT_NCOLORS);
+      if (!st && pass && !nonlinear++)
+        st = hq_plot_scatter_color(p, "nonlinear runs (crosses, series colour)", x, y, 0, HQ_MARK_CROSS, 6);
+      if (!st)
+        st = hq_plot_scatter_color(p, pass ? NULL : full, x, y, n, pass ? HQ_MARK_CROSS : (hq_marker)(k % (HQ_MARK_NMARKERS - 2)),
+                                   k % HQ_PLOT_NCOLORS);
     }
   free(x);
   free(y);
-  hq_status st = hq_plot_write(p, f, d);
+  if (!st) st = hq_plot_write(p, f, d);
+  else hq_diag_set(d, st, NULL, 0, 0, "plot: %s", st == HQ_ENOMEM ? "out of memory" : "invalid item");
   hq_plot_free(p);
   return st;
 }
@@ -176,14 +179,13 @@ hq_status hq_report_root_map(FILE *f, const hq_analysis *a, const hq_study *s, h
 {
   hq_plot *p = hq_plot_alloc(plot_width(a, s, -1, ""), 480);
   if (!p) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
-  hq_plot_rootmap_init(p, "Eigenvalues of the bare airframe (all trimmed points)");
-  hq_plot_set_id(p, "roots");
+  hq_status st = hq_plot_rootmap_init(p, "Eigenvalues of the bare airframe (all trimmed points)");
+  if (!st) st = hq_plot_set_id(p, "roots");
   int first[MAXSERIES], nseries = 0;
   for (int i = 0; i < s->npoints; i++) series_of(a, s, i, first, &nseries);
   size_t cap = (size_t)s->npoints * HQ_POINT_MAX_MODES + 1;
   double *re = calloc(cap, sizeof *re), *im = calloc(cap, sizeof *im);
-  hq_status st = HQ_OK;
-  if (!re || !im) st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!st && (!re || !im)) st = HQ_ENOMEM;
   for (int k = 0; !st && k < nseries; k++) {
     int n = 0;
     for (int i = 0; i < s->npoints; i++) {
@@ -202,6 +204,7 @@ hq_status hq_report_root_map(FILE *f, const hq_analysis *a, const hq_study *s, h
   free(re);
   free(im);
   if (!st) st = hq_plot_write(p, f, d);
+  else hq_diag_set(d, st, NULL, 0, 0, "plot: %s", st == HQ_ENOMEM ? "out of memory" : "invalid item");
   hq_plot_free(p);
   return st;
 }
@@ -212,11 +215,10 @@ hq_status hq_report_dutch_roll_histories(FILE *f, const hq_analysis *a, const hq
   if (!p) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   char title[200], id[32];
   snprintf(title, sizeof title, "Sideslip after the rudder doublet: %.150s", a->conditions[condition].label);
-  hq_plot_set_title(p, title);
-  hq_plot_set_labels(p, "time [s]", "beta [deg]");
+  hq_status st = hq_plot_set_title(p, title);
+  if (!st) st = hq_plot_set_labels(p, "time [s]", "beta [deg]");
   snprintf(id, sizeof id, "drhist%d", condition + 1);
-  hq_plot_set_id(p, id);
-  hq_status st = HQ_OK;
+  if (!st) st = hq_plot_set_id(p, id);
   double beta[HQ_POINT_HISTORY];
   int shown = 0;
   for (int i = 0; i < s->npoints && !st && shown < HQ_PLOT_NCOLORS; i++) {
@@ -229,6 +231,7 @@ hq_status hq_report_dutch_roll_histories(FILE *f, const hq_analysis *a, const hq
     shown++;
   }
   if (!st) st = hq_plot_write(p, f, d);
+  else hq_diag_set(d, st, NULL, 0, 0, "plot: %s", st == HQ_ENOMEM ? "out of memory" : "invalid item");
   hq_plot_free(p);
   return st;
 }
