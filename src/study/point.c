@@ -94,8 +94,9 @@ void hq_point_grade(hq_point_result *r, hq_aircraft_class cls, hq_category cat)
 
 /* The nonlinear Dutch-roll test (method.md section 7): from the trim, fly level, rudder doublet,
  * free response (direct law); damping and frequency of beta by logarithmic decrement over the
- * free response. A run that stops early (divergence, table range) is reported with its reason. */
-static void dutch_roll_run(const hq_aircraft *ac, const hq_analysis_dutch_roll *cfg, hq_point_result *r)
+ * free response. A run that stops early (divergence, table range) is reported with its reason;
+ * running out of memory is no result: HQ_ENOMEM. */
+static hq_status dutch_roll_run(const hq_aircraft *ac, const hq_analysis_dutch_roll *cfg, hq_point_result *r, hq_diag *dp)
 {
   hq_point_dutch_sim *ds = &r->dutch_sim;
   hq_sim_dutch_roll_options o;
@@ -115,9 +116,11 @@ static void dutch_roll_run(const hq_aircraft *ac, const hq_analysis_dutch_roll *
   r->evaluations += (int)res.evaluations;
   ds->t_end = res.t;
   if (!h) {
+    if (d.status == HQ_ENOMEM) { *dp = d; return HQ_ENOMEM; }
     snprintf(ds->verdict, sizeof ds->verdict, "run failed: %.500s", d.message);
-    return;
+    return HQ_OK;
   }
+  hq_status st = HQ_OK;
   int ct = hq_sim_history_column(h, "time"), cb = hq_sim_history_column(h, "beta");
   const double *t = hq_sim_history_col(h, ct), *beta = hq_sim_history_col(h, cb);
   size_t stride = h->n / HQ_POINT_HISTORY + 1;
@@ -131,6 +134,7 @@ static void dutch_roll_run(const hq_aircraft *ac, const hq_analysis_dutch_roll *
   lo.t_from = cfg->settle + 2 * cfg->width; /* the free response only */
   hq_logdec_result lr;
   if (!w || hq_logdec_run(w, t, beta, h->n, &lo, &lr, &d) != HQ_OK) {
+    if (!w || d.status == HQ_ENOMEM) st = hq_diag_set(dp, HQ_ENOMEM, NULL, 0, 0, "out of memory");
     snprintf(ds->verdict, sizeof ds->verdict, "log decrement failed: %.500s", w ? d.message : "out of memory");
   } else {
     ds->ok = lr.verdict == HQ_LOGDEC_OK || lr.verdict == HQ_LOGDEC_DIVERGENT;
@@ -154,6 +158,7 @@ static void dutch_roll_run(const hq_aircraft *ac, const hq_analysis_dutch_roll *
   }
   hq_logdec_free(w);
   hq_sim_history_free(h);
+  return st;
 }
 
 hq_status hq_point_evaluate(const hq_aircraft *ac, const hq_trim_target *target, const hq_point_options *opt,
@@ -207,6 +212,7 @@ hq_status hq_point_evaluate(const hq_aircraft *ac, const hq_trim_target *target,
   if (hq_linearizer_eval(L, ac, r->trim.x, r->trim.u, &ld) != HQ_OK) {
     snprintf(r->message, sizeof r->message, "linearization failed: %.500s", ld.message);
     hq_linearizer_free(L);
+    if (ld.status == HQ_ENOMEM) { *d = ld; return HQ_ENOMEM; } /* no result: the point was not evaluated */
     return HQ_OK;
   }
   const hq_linearization *lin = hq_linearizer_result(L);
@@ -229,11 +235,13 @@ hq_status hq_point_evaluate(const hq_aircraft *ac, const hq_trim_target *target,
   if (!mw || hq_modes_identify_ss(mw, ss, &mo, r->modes, &nm, &md) != HQ_OK) {
     snprintf(r->message, sizeof r->message, "eigen-analysis failed: %.500s", mw ? md.message : "out of memory");
     r->linearized = 0;
+    if (!mw || md.status == HQ_ENOMEM) s = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   }
   r->nmodes = (int)nm;
   hq_modes_free(mw);
   hq_linearizer_free(L);
-  if (opt->dutch_roll.enabled) dutch_roll_run(ac, &opt->dutch_roll, r);
+  if (s) return s;
+  if (opt->dutch_roll.enabled && (s = dutch_roll_run(ac, &opt->dutch_roll, r, d))) return s;
   hq_point_grade(r, opt->cls, opt->category);
   return HQ_OK;
 }
