@@ -47,4 +47,6 @@ expect 1 "level: --wn 0.43: missing unit.*--wn takes a frequency with its unit" 
 expect 1 "--tau takes a time with its unit" -- "$hq" level roll-mode --tau 0.5 --class IV --category A
 expect 0 '"value": null,' -- "$hq" level phugoid --zeta 0.1 --wn 0.1rad/s --json
 echo "check_cli: $pass passed, $fail failed"
+# a run that checked nothing tested nothing: a failure too
+[ $((pass + fail)) -gt 0 ] || { echo "check_cli: no check ran"; exit 1; }
 [ "$fail" -eq 0 ]
