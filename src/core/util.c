@@ -17,32 +17,6 @@ const char *hq_path_base_name(const char *path)
   return p;
 }
 
-int hq_dense_cholesky_solve(double *A, int n, int lda, double *b)
-{
-  for (int j = 0; j < n; j++) {
-    double s = A[j * lda + j];
-    for (int k = 0; k < j; k++) s -= A[j * lda + k] * A[j * lda + k];
-    if (!(s > 0)) return -1;
-    A[j * lda + j] = sqrt(s);
-    for (int i = j + 1; i < n; i++) {
-      double t = A[i * lda + j];
-      for (int k = 0; k < j; k++) t -= A[i * lda + k] * A[j * lda + k];
-      A[i * lda + j] = t / A[j * lda + j];
-    }
-  }
-  for (int i = 0; i < n; i++) { /* L z = b */
-    double t = b[i];
-    for (int k = 0; k < i; k++) t -= A[i * lda + k] * b[k];
-    b[i] = t / A[i * lda + i];
-  }
-  for (int i = n - 1; i >= 0; i--) { /* L^T x = z */
-    double t = b[i];
-    for (int k = i + 1; k < n; k++) t -= A[k * lda + i] * b[k];
-    b[i] = t / A[i * lda + i];
-  }
-  return 0;
-}
-
 int hq_dense_lu_solve(double *A, int n, double *b)
 {
   for (int c = 0; c < n; c++) {

@@ -88,11 +88,12 @@ void hq_control_settle(const hq_aircraft *ac, const double *u, double *x)
     if (ac->engine_state[e] >= 0)
       x[ac->engine_state[e]] = hq_engine_steady_state(m, e, hq_control_engine_throttle(ac, e, u));
   double cmd[HQ_AC_MAX_EFFECTORS];
-  hq_control_effector_commands(ac, u, NULL, cmd);
-  for (int k = 0; k < m->neffectors; k++) {
+  if (ac->law) hq_control_effector_commands(ac, u, NULL, cmd);
+  for (int k = 0; k < m->neffectors; k++) { /* trim settles at every iteration: the mixing inline */
     int s = ac->effector_state[k];
     if (s < 0) continue;
-    x[s] = cmd[k];
-    if (m->effectors[k].order == HQ_ACT_SECOND_ORDER) x[s + 1] = 0.0;
+    const hq_effector *e = &m->effectors[k];
+    x[s] = ac->law ? cmd[k] : hq_clamp(hq_control_mixing_command(e, u), e->min, e->max);
+    if (e->order == HQ_ACT_SECOND_ORDER) x[s + 1] = 0.0;
   }
 }

@@ -4,6 +4,7 @@
 #ifndef HQKIT_UTIL_H
 #define HQKIT_UTIL_H
 
+#include <math.h>
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -22,7 +23,31 @@ const char *hq_path_base_name(const char *path);
 /* Solve A x = b for symmetric positive definite A (n x n, row-major with row stride lda) by
  * Cholesky in place: A's lower triangle receives L, b receives x. 0, or -1 when A is not
  * positive definite (A and b are then partly overwritten). */
-int hq_dense_cholesky_solve(double *A, int n, int lda, double *b);
+static inline int hq_dense_cholesky_solve(double *A, int n, int lda, double *b)
+{ /* inline: the trim's every iteration and the apparent-mass equations of motion solve with it */
+  for (int j = 0; j < n; j++) {
+    double s = A[j * lda + j];
+    for (int k = 0; k < j; k++) s -= A[j * lda + k] * A[j * lda + k];
+    if (!(s > 0)) return -1;
+    A[j * lda + j] = sqrt(s);
+    for (int i = j + 1; i < n; i++) {
+      double t = A[i * lda + j];
+      for (int k = 0; k < j; k++) t -= A[i * lda + k] * A[j * lda + k];
+      A[i * lda + j] = t / A[j * lda + j];
+    }
+  }
+  for (int i = 0; i < n; i++) { /* L z = b */
+    double t = b[i];
+    for (int k = 0; k < i; k++) t -= A[i * lda + k] * b[k];
+    b[i] = t / A[i * lda + i];
+  }
+  for (int i = n - 1; i >= 0; i--) { /* L^T x = z */
+    double t = b[i];
+    for (int k = i + 1; k < n; k++) t -= A[k * lda + i] * b[k];
+    b[i] = t / A[i * lda + i];
+  }
+  return 0;
+}
 
 /* Solve A x = b (n x n, row-major, stride n) by Gaussian elimination with partial pivoting, in
  * place (b receives x). 0, or -1 when a pivot is below 1e-300 in magnitude (singular). */
