@@ -13,6 +13,7 @@
 #include "hqkit/hq.h"
 #include "hqkit/signal.h"
 #include "hqkit/sim.h"
+#include "hqkit/manoeuvre.h"
 #include "hqkit/plot.h"
 #include "hqkit/vlm.h"
 #include "hqkit/study.h"

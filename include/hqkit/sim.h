@@ -157,6 +157,29 @@ void hq_sim_clear(hq_sim *s);
 void hq_sim_inputs_at(const hq_sim *s, const double *u0, double t, double *u);
 
 
+/* ---- a controller in the loop ------------------------------------------------------------ */
+
+/* What sits between the scheduled inputs and the aircraft's pilot inputs during a run, with
+ * states of its own integrated with the aircraft's (filters, integrators): the offline pilot of
+ * the manoeuvres (src/manoeuvre) is one. Without one, the pilot inputs are the schedule. */
+#define HQ_SIM_MAX_CONTROLLER_STATES 16
+typedef struct {
+  const char *name;
+  /* Its states at the start of a run, from the operating point (x0, u0). */
+  void (*start)(const void *ctl, const hq_aircraft *ac, const double *x0, const double *u0, double *xc0);
+  /* The pilot inputs u (ac->nu) at time t from the aircraft's state x, its own states xc and the
+   * scheduled inputs us (the operating point plus the input signals), and the rates of its
+   * states. Pure and allocation-free. */
+  void (*inputs)(const void *ctl, const hq_aircraft *ac, double t, const double *x, const double *xc,
+                 const double *us, double *u, double *xcdot);
+} hq_sim_controller_type;
+
+/* Put a controller with nstates states (0 to HQ_SIM_MAX_CONTROLLER_STATES) in the loop; ctl is
+ * kept and must outlive the simulator's runs. T NULL removes it. HQ_EUSAGE for a bad count or a
+ * type without inputs, HQ_ENOMEM (an adaptive integrator is made again for the new size). */
+hq_status hq_sim_set_controller(hq_sim *s, const hq_sim_controller_type *T, const void *ctl, int nstates,
+                                hq_diag *d);
+
 /* ---- output channels and histories ------------------------------------------------------ */
 
 typedef enum {
@@ -212,7 +235,8 @@ typedef struct {
   hq_sim_stop stop;
   char reason[512];             /* "" when completed */
   double t;                     /* time reached, s */
-  double x[HQ_AC_MAX_STATES];   /* state at t */
+  double x[HQ_AC_MAX_STATES];   /* state at t (the aircraft's) */
+  double xc[HQ_SIM_MAX_CONTROLLER_STATES]; /* the controller's states at t */
   double u[HQ_AC_MAX_INPUTS];   /* pilot inputs at t */
   long steps;                   /* accepted integrator steps */
   long evaluations;             /* model evaluations */

@@ -73,6 +73,39 @@ static hq_status check_options(const hq_sim_options *o, hq_diag *d)
   return HQ_OK;
 }
 
+hq_status hq_sim_make_driver(hq_sim *s, hq_diag *d)
+{
+  const hq_sim_options *o = &s->opt;
+  if (s->drv) gsl_odeiv2_driver_free(s->drv);
+  s->drv = NULL;
+  s->sys.dimension = (size_t)hq_sim_nstates(s);
+  if (o->method == HQ_SIM_RK4) return HQ_OK;
+  const gsl_odeiv2_step_type *T = o->method == HQ_SIM_RK4_GSL ? gsl_odeiv2_step_rk4
+                                  : o->method == HQ_SIM_RKF45 ? gsl_odeiv2_step_rkf45
+                                  : o->method == HQ_SIM_RKCK  ? gsl_odeiv2_step_rkck
+                                                              : gsl_odeiv2_step_rk8pd;
+  /* a fixed step must never be rejected by the error control: give rk4-gsl a tolerance it meets */
+  double ea = o->method == HQ_SIM_RK4_GSL ? 1e100 : o->eps_abs, er = o->method == HQ_SIM_RK4_GSL ? 0 : o->eps_rel;
+  s->drv = gsl_odeiv2_driver_alloc_y_new(&s->sys, T, o->dt, ea, er);
+  if (!s->drv) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory for the GSL integrator");
+  return HQ_OK;
+}
+
+hq_status hq_sim_set_controller(hq_sim *s, const hq_sim_controller_type *T, const void *ctl, int nstates,
+                                hq_diag *d)
+{
+  if (T && !T->inputs) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "controller '%s' has no inputs function", T->name);
+  if (T && (nstates < 0 || nstates > HQ_SIM_MAX_CONTROLLER_STATES))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "controller '%s': %d states (0 to %d)", T->name, nstates,
+                       HQ_SIM_MAX_CONTROLLER_STATES);
+  s->ctl_type = T;
+  s->ctl = T ? ctl : NULL;
+  int nc = T ? nstates : 0;
+  if (nc == s->nc) return HQ_OK;
+  s->nc = nc;
+  return hq_sim_make_driver(s, d);
+}
+
 hq_sim *hq_sim_alloc(const hq_aircraft *ac, const hq_sim_options *o, hq_diag *d)
 {
   hq_sim_options def;
@@ -95,21 +128,10 @@ hq_sim *hq_sim_alloc(const hq_aircraft *ac, const hq_sim_options *o, hq_diag *d)
   hq_sim_make_channels(s);
   s->sys.function = rhs;
   s->sys.jacobian = NULL;
-  s->sys.dimension = (size_t)ac->nx;
   s->sys.params = s;
-  if (o->method != HQ_SIM_RK4) {
-    const gsl_odeiv2_step_type *T = o->method == HQ_SIM_RK4_GSL ? gsl_odeiv2_step_rk4
-                                    : o->method == HQ_SIM_RKF45 ? gsl_odeiv2_step_rkf45
-                                    : o->method == HQ_SIM_RKCK  ? gsl_odeiv2_step_rkck
-                                                                : gsl_odeiv2_step_rk8pd;
-    /* a fixed step must never be rejected by the error control: give rk4-gsl a tolerance it meets */
-    double ea = o->method == HQ_SIM_RK4_GSL ? 1e100 : o->eps_abs, er = o->method == HQ_SIM_RK4_GSL ? 0 : o->eps_rel;
-    s->drv = gsl_odeiv2_driver_alloc_y_new(&s->sys, T, o->dt, ea, er);
-    if (!s->drv) {
-      free(s);
-      hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory for the GSL integrator");
-      return NULL;
-    }
+  if (hq_sim_make_driver(s, d)) {
+    free(s);
+    return NULL;
   }
   return s;
 }

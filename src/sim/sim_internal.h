@@ -13,6 +13,9 @@ enum {
   HQ_SIM_SRC_DEFLECTION, HQ_SIM_SRC_INPUT
 };
 
+/* the integrated vector: the aircraft's states, then the controller's */
+#define HQ_SIM_MAX_STATES (HQ_AC_MAX_STATES + HQ_SIM_MAX_CONTROLLER_STATES)
+
 struct hq_sim {
   hq_aircraft ac0;              /* as given */
   hq_aircraft ac;               /* the working copy events change */
@@ -25,12 +28,17 @@ struct hq_sim {
   int nchan;
   hq_sim_channel chan[HQ_SIM_MAX_CHANNELS];
 
+  const hq_sim_controller_type *ctl_type;  /* NULL: the pilot inputs are the schedule */
+  const void *ctl;
+  int nc;                       /* the controller's states, after the aircraft's in the integrated vector */
+
   /* run-time state (no allocation in the run) */
   const double *u0;
   long nevals;
-  double k1[HQ_AC_MAX_STATES], k2[HQ_AC_MAX_STATES], k3[HQ_AC_MAX_STATES], k4[HQ_AC_MAX_STATES];
-  double xt[HQ_AC_MAX_STATES];
+  double k1[HQ_SIM_MAX_STATES], k2[HQ_SIM_MAX_STATES], k3[HQ_SIM_MAX_STATES], k4[HQ_SIM_MAX_STATES];
+  double xt[HQ_SIM_MAX_STATES];
   double ut[HQ_AC_MAX_INPUTS];
+  double us[HQ_AC_MAX_INPUTS];  /* the schedule, before the controller */
   double k1_t;                  /* k1 holds f(k1_t, x) of the current x when k1_valid */
   int k1_valid;
   /* the evaluation that failed: status, time, state, inputs and outputs */
@@ -56,7 +64,12 @@ int hq_sim_write_header(FILE *f, const hq_sim_channel *chan, int nchan, hq_sim_u
 int hq_sim_write_row(FILE *f, const hq_sim_channel *chan, int nchan, hq_sim_units units, const double *v,
                      size_t stride);
 
-/* Model evaluation at (t, x) with the inputs of the run; on failure remembers it (sim_run.c). */
+/* Model evaluation at (t, x) with the inputs of the run (through the controller, whose state
+ * rates follow the aircraft's in xdot); on failure remembers it (sim_run.c). */
 hq_status hq_sim_eval(hq_sim *s, double t, const double *x, double *xdot, hq_outputs *y);
+/* The length of the integrated vector. */
+static inline int hq_sim_nstates(const hq_sim *s) { return s->ac0.nx + s->nc; }
+/* (Re)make the GSL driver for the integrated vector's length (sim.c). */
+hq_status hq_sim_make_driver(hq_sim *s, hq_diag *d);
 
 #endif

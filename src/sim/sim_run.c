@@ -12,7 +12,12 @@
 
 hq_status hq_sim_eval(hq_sim *s, double t, const double *x, double *xdot, hq_outputs *y)
 {
-  hq_sim_inputs_at(s, s->u0, t, s->ut);
+  if (s->ctl_type) {
+    hq_sim_inputs_at(s, s->u0, t, s->us);
+    s->ctl_type->inputs(s->ctl, &s->ac, t, x, x + s->ac0.nx, s->us, s->ut, xdot + s->ac0.nx);
+  } else {
+    hq_sim_inputs_at(s, s->u0, t, s->ut);
+  }
   s->nevals++;
   hq_status st = hq_dynamics_eval(&s->ac, x, s->ut, xdot, y);
   if (st && !s->fail) {
@@ -28,7 +33,7 @@ hq_status hq_sim_eval(hq_sim *s, double t, const double *x, double *xdot, hq_out
 /* One classical RK4 step of h from (t, x), x updated only when every stage evaluated. */
 static hq_status rk4_step(hq_sim *s, double t, double h, double *x)
 {
-  int n = s->ac.nx;
+  int n = hq_sim_nstates(s);
   hq_status st;
   if (!(s->k1_valid && s->k1_t == t) && (st = hq_sim_eval(s, t, x, s->k1, &s->out))) return st;
   s->k1_valid = 0;
@@ -79,6 +84,11 @@ static hq_sim_stop check_state(const hq_sim *s, const double *x, char *why, size
     if (!isfinite(x[i])) {
       hq_aircraft_state_name(&s->ac, i, name, sizeof name, &unit);
       snprintf(why, n, "state %s is not finite", name);
+      return HQ_SIM_STOP_DIVERGED;
+    }
+  for (int i = 0; i < s->nc; i++)
+    if (!isfinite(x[s->ac.nx + i])) {
+      snprintf(why, n, "state %d of the controller '%s' is not finite", i + 1, s->ctl_type->name);
       return HQ_SIM_STOP_DIVERGED;
     }
   const hq_sim_options *o = &s->opt;
@@ -187,12 +197,12 @@ hq_status hq_sim_run(hq_sim *s, const double *x0, const double *u0, hq_sim_histo
                      hq_sim_result *res, hq_diag *d)
 {
   const hq_sim_options *o = &s->opt;
-  int n = s->ac0.nx;
+  int nx = s->ac0.nx, n = hq_sim_nstates(s);
   memset(res, 0, sizeof *res);
   if (h && h->nchan != s->nchan)
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "the history was made for another simulator (%d channels, not %d)",
                        h->nchan, s->nchan);
-  for (int i = 0; i < n; i++)
+  for (int i = 0; i < nx; i++)
     if (!isfinite(x0[i])) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "initial state %d is not finite", i);
   for (int i = 0; i < s->ac0.nu; i++)
     if (!isfinite(u0[i])) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "initial input %d is not finite", i);
@@ -211,8 +221,10 @@ hq_status hq_sim_run(hq_sim *s, const double *x0, const double *u0, hq_sim_histo
       out.io_failed = 1;
   }
 
-  double x[HQ_AC_MAX_STATES], xprev[HQ_AC_MAX_STATES];
-  memcpy(x, x0, (size_t)n * sizeof *x);
+  double x[HQ_SIM_MAX_STATES], xprev[HQ_SIM_MAX_STATES];
+  memcpy(x, x0, (size_t)nx * sizeof *x);
+  for (int i = nx; i < n; i++) x[i] = 0.0;
+  if (s->ctl_type && s->ctl_type->start) s->ctl_type->start(s->ctl, &s->ac, x0, u0, x + nx);
   const double tiny = 1e-9 * o->dt;
   long nsteps = (long)ceil(o->t_end / o->dt - 1e-9);
   if (nsteps < 1) nsteps = 1;
@@ -276,8 +288,14 @@ hq_status hq_sim_run(hq_sim *s, const double *x0, const double *u0, hq_sim_histo
 
   res->stop = stop;
   res->t = t;
-  memcpy(res->x, x, (size_t)n * sizeof *x);
+  memcpy(res->x, x, (size_t)nx * sizeof *x);
+  memcpy(res->xc, x + nx, (size_t)(n - nx) * sizeof *x);
   hq_sim_inputs_at(s, u0, t, res->u);
+  if (s->ctl_type) { /* the pilot inputs the controller gives at the end */
+    double xcdot[HQ_SIM_MAX_CONTROLLER_STATES];
+    memcpy(s->us, res->u, sizeof s->us);
+    s->ctl_type->inputs(s->ctl, &s->ac, t, x, x + nx, s->us, res->u, xcdot);
+  }
   res->evaluations = s->nevals;
   if (stop != HQ_SIM_COMPLETED) {
     char why[sizeof res->reason];

@@ -1,0 +1,189 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The offline pilot: proportional-derivative loops on bank angle and sideslip, a controller in
+ * the simulator's loop (hqkit/manoeuvre.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hqkit/core/util.h"
+#include "hqkit/manoeuvre.h"
+
+#define DEG (M_PI / 180.0)
+
+/* spec/method.md section 5: errors in rad, commands in deg */
+const hq_pilot_gains hq_pilot_method_gains = {5000 * DEG, 1000 * DEG, 5000 * DEG, 5000 * DEG};
+static const double default_tau_d = 0.05; /* s: a tenth of the Dutch roll's period at its fastest */
+
+struct hq_pilot {
+  hq_pilot_settings set;
+  int input[HQ_PILOT_MAX_LOOPS];  /* pilot-input index of each loop */
+  int sign[HQ_PILOT_MAX_LOOPS];
+  int state[HQ_PILOT_MAX_LOOPS];  /* index of the loop's filter state, or -1 */
+  double range[HQ_PILOT_MAX_LOOPS][2]; /* the input's min and max, SI */
+  int nstates;
+};
+
+static const char *const variable_names[] = {"bank angle", "sideslip"};
+
+void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
+
+hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const char *input, double reference,
+                            hq_diag *d)
+{
+  if (s->nloops >= HQ_PILOT_MAX_LOOPS)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot: at most %d loops", HQ_PILOT_MAX_LOOPS);
+  if (!input || strlen(input) >= sizeof s->loop[0].input)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot: the input name is missing or too long");
+  hq_pilot_loop *l = &s->loop[s->nloops++];
+  memset(l, 0, sizeof *l);
+  l->holds = holds;
+  snprintf(l->input, sizeof l->input, "%s", input);
+  int bank = holds == HQ_PILOT_BANK;
+  l->kp = bank ? hq_pilot_method_gains.kp_bank : hq_pilot_method_gains.kp_sideslip;
+  l->kd = bank ? hq_pilot_method_gains.kd_bank : hq_pilot_method_gains.kd_sideslip;
+  l->tau_d = default_tau_d;
+  l->reference = reference;
+  l->change.shape = HQ_SIM_STEP;
+  return HQ_OK;
+}
+
+/* The acceleration a loop's input acts on: roll for the bank, minus yaw for the sideslip
+ * (beta' is about -r), with the actuators settled at the inputs. */
+static hq_status effect(const hq_aircraft *ac, const double *x0, const double *u, hq_pilot_variable v, double *acc)
+{
+  double x[HQ_AC_MAX_STATES], xdot[HQ_AC_MAX_STATES];
+  memcpy(x, x0, (size_t)ac->nx * sizeof *x);
+  hq_control_settle(ac, u, x);
+  hq_status s = hq_dynamics_eval(ac, x, u, xdot, NULL);
+  *acc = v == HQ_PILOT_BANK ? xdot[HQ_X_P] : -xdot[HQ_X_R];
+  return s;
+}
+
+static hq_status check_loop(const hq_aircraft *ac, const hq_pilot_loop *l, int k, hq_diag *d)
+{
+  if ((unsigned)l->holds > HQ_PILOT_SIDESLIP) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: unknown variable", k + 1);
+  const char *what = variable_names[l->holds];
+  if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the gains must be finite and not negative", k + 1,
+                       what);
+  if (l->holds == HQ_PILOT_SIDESLIP && !(l->tau_d > 0 && isfinite(l->tau_d)))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the rate filter's time constant must be positive",
+                       k + 1, what);
+  if (!isfinite(l->reference))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the reference is not finite", k + 1, what);
+  const hq_sim_input *c = &l->change;
+  if ((unsigned)c->shape >= HQ_SIM_TABLE || !isfinite(c->start) || !isfinite(c->amplitude) ||
+      (c->shape != HQ_SIM_STEP && !(c->width > 0 && isfinite(c->width))))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0,
+                       "pilot loop %d (%s): the reference change needs a shape other than a table, a finite start and "
+                       "amplitude and, but for a step, a positive width", k + 1, what);
+  if (hq_model_input(ac->model, l->input) < 0)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): model '%s' has no pilot input '%s'", k + 1, what,
+                       ac->model->name, l->input);
+  return HQ_OK;
+}
+
+hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, const double *x0, const double *u0,
+                         hq_diag *d)
+{
+  if (!ac || !set || !x0 || !u0) { hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot: NULL argument"); return NULL; }
+  if (set->nloops < 0 || set->nloops > HQ_PILOT_MAX_LOOPS) {
+    hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot: %d loops (0 to %d)", set->nloops, HQ_PILOT_MAX_LOOPS);
+    return NULL;
+  }
+  hq_pilot *p = calloc(1, sizeof *p);
+  if (!p) { hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "pilot: out of memory"); return NULL; }
+  p->set = *set;
+  for (int k = 0; k < set->nloops; k++) {
+    const hq_pilot_loop *l = &set->loop[k];
+    if (check_loop(ac, l, k, d)) goto fail;
+    p->input[k] = hq_model_input(ac->model, l->input);
+    for (int j = 0; j < k; j++)
+      if (p->input[j] == p->input[k] || set->loop[j].holds == l->holds) {
+        hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot: loops %d and %d move the same input or hold the same variable",
+                    j + 1, k + 1);
+        goto fail;
+      }
+    /* the sign: a central difference of one degree (or 1 % of the input's range) about u0 */
+    const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
+    double h = fmin(1 * DEG, 0.01 * (in->max - in->min)), u[HQ_AC_MAX_INPUTS], ap, am;
+    memcpy(u, u0, (size_t)ac->nu * sizeof *u);
+    u[p->input[k]] = u0[p->input[k]] + h;
+    hq_status s1 = effect(ac, x0, u, l->holds, &ap);
+    u[p->input[k]] = u0[p->input[k]] - h;
+    hq_status s2 = effect(ac, x0, u, l->holds, &am);
+    if (s1 || s2 || !(ap != am)) {
+      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: input '%s' has no effect on the %s at the operating point",
+                  k + 1, l->input, variable_names[l->holds]);
+      goto fail;
+    }
+    p->sign[k] = ap > am ? 1 : -1;
+    p->range[k][0] = in->min;
+    p->range[k][1] = in->max;
+    p->state[k] = l->holds == HQ_PILOT_SIDESLIP ? p->nstates++ : -1;
+  }
+  return p;
+fail:
+  free(p);
+  return NULL;
+}
+
+void hq_pilot_free(hq_pilot *p) { free(p); }
+
+int hq_pilot_loop_sign(const hq_pilot *p, int k) { return k >= 0 && k < p->set.nloops ? p->sign[k] : 0; }
+
+static void pilot_start(const void *ctl, const hq_aircraft *ac, const double *x0, const double *u0, double *xc0)
+{
+  (void)ac;
+  (void)u0;
+  const hq_pilot *p = ctl;
+  for (int k = 0; k < p->set.nloops; k++)
+    if (p->state[k] >= 0) xc0[p->state[k]] = x0[HQ_X_BETA]; /* the filter at rest */
+}
+
+static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const double *x, const double *xc,
+                         const double *us, double *u, double *xcdot)
+{
+  const hq_pilot *p = ctl;
+  memcpy(u, us, (size_t)ac->nu * sizeof *u);
+  for (int k = 0; k < p->set.nloops; k++) {
+    const hq_pilot_loop *l = &p->set.loop[k];
+    double y, ydot;
+    if (l->holds == HQ_PILOT_BANK) {
+      double phi = x[HQ_X_PHI], th = x[HQ_X_THETA];
+      y = phi;
+      ydot = x[HQ_X_P] + tan(th) * (x[HQ_X_Q] * sin(phi) + x[HQ_X_R] * cos(phi));
+    } else {
+      y = x[HQ_X_BETA];
+      ydot = (y - xc[p->state[k]]) / l->tau_d;
+      xcdot[p->state[k]] = ydot;
+    }
+    double ref = l->reference + hq_sim_input_value(&l->change, t);
+    const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
+    double v = us[p->input[k]] + p->sign[k] * (l->kp * (ref - y) - l->kd * ydot);
+    u[p->input[k]] = hq_clamp(v, in->min, in->max);
+  }
+}
+
+static const hq_sim_controller_type pilot_type = {"offline pilot", pilot_start, pilot_inputs};
+
+hq_status hq_pilot_attach(const hq_pilot *p, hq_sim *s, hq_diag *d)
+{
+  return hq_sim_set_controller(s, &pilot_type, p, p->nstates, d);
+}
+
+double hq_pilot_saturation(const hq_pilot *p, int k, const hq_sim_history *h)
+{
+  if (k < 0 || k >= p->set.nloops || !h || h->n < 2) return 0;
+  char name[HQ_NAME_MAX + 8];
+  snprintf(name, sizeof name, "%s_input", p->set.loop[k].input);
+  int c = hq_sim_history_column(h, name), ct = hq_sim_history_column(h, "time");
+  if (c < 0 || ct < 0) return 0;
+  const double *v = hq_sim_history_col(h, c), *t = hq_sim_history_col(h, ct);
+  /* the input's range is that of the model's pilot input; the history's model is the pilot's */
+  double lo = p->range[k][0], hi = p->range[k][1], tol = 1e-12 * fmax(1, hi - lo), sat = 0;
+  for (size_t i = 1; i < h->n; i++)
+    if (v[i] <= lo + tol || v[i] >= hi - tol) sat += t[i] - t[i - 1];
+  return sat;
+}

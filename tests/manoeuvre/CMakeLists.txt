@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+hq_test(test_pilot SOURCES test_pilot.c LIBS hq_manoeuvre hq_trim)
