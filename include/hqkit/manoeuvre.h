@@ -8,11 +8,11 @@
  *
  * Each loop: u = u_s + sign (kp e - kd y'), e = reference(t) - y, with u_s the scheduled input
  * (the trim plus any input signal), the rate on the measurement (no kick when the reference
- * steps): the bank angle's rate from the Euler kinematics (exact), the sideslip's from a first-
- * order filter of time constant tau_d, the pilot's one state per sideslip loop. sign (+1 or -1)
- * makes the loop stabilizing: the sign of the input's effect on the roll acceleration (bank) or
- * on the sideslip (minus the yaw acceleration), found at alloc from the model at the operating
- * point. The input is kept within its range (hq_pilot_input min, max); a loop at that range is
+ * steps): the bank angle's rate from the Euler kinematics (exact), the others' from a first-
+ * order filter of time constant tau_d, one state of the pilot's per such loop. sign (+1 or -1)
+ * makes the loop stabilizing: the sign of the input's effect on the roll acceleration (bank), on
+ * the sideslip (minus the yaw acceleration), on the pitch acceleration (flight path) or on the
+ * speed's rate (airspeed), found at alloc from the model at the operating point. The input is kept within its range (hq_pilot_input min, max); a loop at that range is
  * saturated (hq_pilot_saturation reads it from a history). */
 #ifndef HQKIT_MANOEUVRE_H
 #define HQKIT_MANOEUVRE_H
@@ -25,15 +25,20 @@ extern "C" {
 
 #define HQ_PILOT_MAX_LOOPS 4
 
-typedef enum { HQ_PILOT_BANK = 0, HQ_PILOT_SIDESLIP } hq_pilot_variable;
+/* What a loop holds. Pitch stays on direct law in the method; the flight-path and airspeed
+ * loops serve manoeuvres that must settle at a steady condition (to compare with a static
+ * trim) or that the requirement states at constant speed. */
+typedef enum { HQ_PILOT_BANK = 0, HQ_PILOT_SIDESLIP, HQ_PILOT_FLIGHT_PATH, HQ_PILOT_AIRSPEED, HQ_PILOT_NVARIABLES } hq_pilot_variable;
 
 typedef struct {
   hq_pilot_variable holds;    /* the bank angle phi or the sideslip beta */
   char input[HQ_NAME_MAX];    /* the pilot input it moves ("aileron", "rudder") */
   double kp;                  /* input per unit error: rad per rad */
   double kd;                  /* input per unit rate of the measurement: rad per rad/s */
-  double tau_d;               /* s, > 0: the sideslip rate's filter (not used for the bank) */
-  double reference;           /* rad: the value held from t = 0 */
+  double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
+  double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
+  double heading_gain;        /* bank loops: rad of bank per rad of heading error from the start's
+                                 heading (a steady heading); 0: none */
   hq_sim_input change;        /* a change of the reference (step, ramp, ...; amplitude in rad);
                                  shape HQ_SIM_STEP with amplitude 0 for none (input is not used) */
 } hq_pilot_loop;
@@ -52,8 +57,10 @@ extern const hq_pilot_gains hq_pilot_method_gains;
 
 /* No loop: direct law on every axis. */
 void hq_pilot_settings_init(hq_pilot_settings *s);
-/* Add a loop holding `holds` at `reference` with input `input` and the method's gains
- * (tau_d 0.05 s). HQ_EUSAGE when there are HQ_PILOT_MAX_LOOPS already or the name is too long. */
+/* Add a loop holding `holds` at `reference` with input `input`: the method's gains for bank
+ * and sideslip, for flight path 1 rad/rad and 0.5 rad/(rad/s), for airspeed 0.02 per m/s and
+ * 0.05 per m/s^2 (engineering defaults found on the F-16, not the method's), tau_d 0.05 s. HQ_EUSAGE when there are
+ * HQ_PILOT_MAX_LOOPS already or the name is too long. */
 hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const char *input, double reference,
                             hq_diag *d);
 

@@ -21,10 +21,16 @@ struct hq_pilot {
   int sign[HQ_PILOT_MAX_LOOPS];
   int state[HQ_PILOT_MAX_LOOPS];  /* index of the loop's filter state, or -1 */
   double range[HQ_PILOT_MAX_LOOPS][2]; /* the input's min and max, SI */
+  int heading_state[HQ_PILOT_MAX_LOOPS]; /* the heading held (a constant state), or -1 */
   int nstates;
 };
 
-static const char *const variable_names[] = {"bank angle", "sideslip"};
+static const char *const variable_names[HQ_PILOT_NVARIABLES] = {"bank angle", "sideslip", "flight path", "airspeed"};
+/* engineering defaults for the loops the method does not have (elevator rad per rad of flight
+ * path, throttle per m/s): chosen on the F-16 at its nominal trim (models/f16), where 2 and 1 for
+ * the flight path already diverge with the phugoid; other aircraft give their own */
+static const struct { double kp, kd; } extra_gains[HQ_PILOT_NVARIABLES] = {
+  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5}, [HQ_PILOT_AIRSPEED] = {0.02, 0.05}};
 
 void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
 
@@ -39,9 +45,9 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
   memset(l, 0, sizeof *l);
   l->holds = holds;
   snprintf(l->input, sizeof l->input, "%s", input);
-  int bank = holds == HQ_PILOT_BANK;
-  l->kp = bank ? hq_pilot_method_gains.kp_bank : hq_pilot_method_gains.kp_sideslip;
-  l->kd = bank ? hq_pilot_method_gains.kd_bank : hq_pilot_method_gains.kd_sideslip;
+  if (holds == HQ_PILOT_BANK) l->kp = hq_pilot_method_gains.kp_bank, l->kd = hq_pilot_method_gains.kd_bank;
+  else if (holds == HQ_PILOT_SIDESLIP) l->kp = hq_pilot_method_gains.kp_sideslip, l->kd = hq_pilot_method_gains.kd_sideslip;
+  else if ((unsigned)holds < HQ_PILOT_NVARIABLES) l->kp = extra_gains[holds].kp, l->kd = extra_gains[holds].kd;
   l->tau_d = default_tau_d;
   l->reference = reference;
   l->change.shape = HQ_SIM_STEP;
@@ -49,25 +55,30 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
 }
 
 /* The acceleration a loop's input acts on: roll for the bank, minus yaw for the sideslip
- * (beta' is about -r), with the actuators settled at the inputs. */
+ * (beta' is about -r), pitch for the flight path, the speed's rate for the airspeed, with the
+ * actuators and engines settled at the inputs. */
 static hq_status effect(const hq_aircraft *ac, const double *x0, const double *u, hq_pilot_variable v, double *acc)
 {
   double x[HQ_AC_MAX_STATES], xdot[HQ_AC_MAX_STATES];
   memcpy(x, x0, (size_t)ac->nx * sizeof *x);
   hq_control_settle(ac, u, x);
   hq_status s = hq_dynamics_eval(ac, x, u, xdot, NULL);
-  *acc = v == HQ_PILOT_BANK ? xdot[HQ_X_P] : -xdot[HQ_X_R];
+  *acc = v == HQ_PILOT_BANK ? xdot[HQ_X_P] : v == HQ_PILOT_SIDESLIP ? -xdot[HQ_X_R]
+        : v == HQ_PILOT_FLIGHT_PATH ? xdot[HQ_X_Q] : xdot[HQ_X_VT];
   return s;
 }
 
 static hq_status check_loop(const hq_aircraft *ac, const hq_pilot_loop *l, int k, hq_diag *d)
 {
-  if ((unsigned)l->holds > HQ_PILOT_SIDESLIP) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: unknown variable", k + 1);
+  if ((unsigned)l->holds >= HQ_PILOT_NVARIABLES) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: unknown variable", k + 1);
   const char *what = variable_names[l->holds];
   if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the gains must be finite and not negative", k + 1,
                        what);
-  if (l->holds == HQ_PILOT_SIDESLIP && !(l->tau_d > 0 && isfinite(l->tau_d)))
+  if (!(l->heading_gain >= 0 && isfinite(l->heading_gain)) || (l->heading_gain > 0 && l->holds != HQ_PILOT_BANK))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): a heading gain, finite and not negative, is for "
+                       "bank loops only", k + 1, what);
+  if (l->holds != HQ_PILOT_BANK && !(l->tau_d > 0 && isfinite(l->tau_d)))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the rate filter's time constant must be positive",
                        k + 1, what);
   if (!isfinite(l->reference))
@@ -121,7 +132,8 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
     p->sign[k] = ap > am ? 1 : -1;
     p->range[k][0] = in->min;
     p->range[k][1] = in->max;
-    p->state[k] = l->holds == HQ_PILOT_SIDESLIP ? p->nstates++ : -1;
+    p->state[k] = l->holds != HQ_PILOT_BANK ? p->nstates++ : -1;
+    p->heading_state[k] = l->heading_gain > 0 ? p->nstates++ : -1;
   }
   return p;
 fail:
@@ -133,13 +145,31 @@ void hq_pilot_free(hq_pilot *p) { free(p); }
 
 int hq_pilot_loop_sign(const hq_pilot *p, int k) { return k >= 0 && k < p->set.nloops ? p->sign[k] : 0; }
 
+/* The measured variable of a loop (the flight path from the navigation equations' climb rate). */
+static double measure(hq_pilot_variable var, const double *x)
+{
+  switch (var) {
+  case HQ_PILOT_BANK: return x[HQ_X_PHI];
+  case HQ_PILOT_SIDESLIP: return x[HQ_X_BETA];
+  case HQ_PILOT_AIRSPEED: return x[HQ_X_VT];
+  default: {
+    double vt = x[HQ_X_VT], a = x[HQ_X_ALPHA], b = x[HQ_X_BETA], ph = x[HQ_X_PHI], th = x[HQ_X_THETA];
+    double u = vt * cos(a) * cos(b), v = vt * sin(b), w = vt * sin(a) * cos(b);
+    double climb = u * sin(th) - v * sin(ph) * cos(th) - w * cos(ph) * cos(th);
+    return asin(hq_clamp(climb / vt, -1.0, 1.0));
+  }
+  }
+}
+
 static void pilot_start(const void *ctl, const hq_aircraft *ac, const double *x0, const double *u0, double *xc0)
 {
   (void)ac;
   (void)u0;
   const hq_pilot *p = ctl;
-  for (int k = 0; k < p->set.nloops; k++)
-    if (p->state[k] >= 0) xc0[p->state[k]] = x0[HQ_X_BETA]; /* the filter at rest */
+  for (int k = 0; k < p->set.nloops; k++) {
+    if (p->state[k] >= 0) xc0[p->state[k]] = measure(p->set.loop[k].holds, x0); /* the filter at rest */
+    if (p->heading_state[k] >= 0) xc0[p->heading_state[k]] = x0[HQ_X_PSI];
+  }
 }
 
 static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const double *x, const double *xc,
@@ -149,17 +179,20 @@ static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const
   memcpy(u, us, (size_t)ac->nu * sizeof *u);
   for (int k = 0; k < p->set.nloops; k++) {
     const hq_pilot_loop *l = &p->set.loop[k];
-    double y, ydot;
+    double y = measure(l->holds, x), ydot;
     if (l->holds == HQ_PILOT_BANK) {
       double phi = x[HQ_X_PHI], th = x[HQ_X_THETA];
-      y = phi;
       ydot = x[HQ_X_P] + tan(th) * (x[HQ_X_Q] * sin(phi) + x[HQ_X_R] * cos(phi));
     } else {
-      y = x[HQ_X_BETA];
       ydot = (y - xc[p->state[k]]) / l->tau_d;
       xcdot[p->state[k]] = ydot;
     }
     double ref = l->reference + hq_sim_input_value(&l->change, t);
+    if (p->heading_state[k] >= 0) { /* steady heading: the bank that turns the heading back */
+      double e = remainder(xc[p->heading_state[k]] - x[HQ_X_PSI], 2 * M_PI);
+      ref += l->heading_gain * e;
+      xcdot[p->heading_state[k]] = 0;
+    }
     const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
     double v = us[p->input[k]] + p->sign[k] * (l->kp * (ref - y) - l->kd * ydot);
     u[p->input[k]] = hq_clamp(v, in->min, in->max);

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The offline pilot on the F-16 (models/f16), checked by an independent route: holding a
- * sideslip with the rudder and the steady-heading bank with the ailerons, from a level trim, the
- * settled deflections equal those of the static steady-heading sideslip trim (hq_trim, kind
- * SIDESLIP) at that sideslip; a bank-angle change is followed; and bad settings are refused. */
+/* The offline pilot on the F-16 (models/f16): a bank change followed; the sideslip loop's
+ * settled error as its law predicts, with RK4 and RKF45; by an independent route, a steady-
+ * heading sideslip flown to a steady state has the deflections of the static sideslip trim at
+ * that state; a climb followed at held speed; the law by hand; bad settings refused. */
 #include <gsl/gsl_errno.h>
 
 #include "check.h"
@@ -131,6 +131,100 @@ static void test_sideslip_hold(const hq_model *m, const hq_aircraft *ac, const h
   hq_pilot_free(p);
 }
 
+static hq_status static_sideslip(const hq_aircraft *ac, const double *x, const double *u, hq_trim_result *rs)
+{
+  double xd[HQ_AC_MAX_STATES];
+  hq_outputs y;
+  hq_diag d;
+  if (hq_dynamics_eval(ac, x, u, xd, &y)) return HQ_ENUMERIC;
+  hq_trim_target t;
+  hq_trim_target_init(&t);
+  t.kind = HQ_TRIM_SIDESLIP;
+  t.vt = x[HQ_X_VT];
+  t.beta = x[HQ_X_BETA];
+  t.gamma = y.gamma;
+  t.altitude = x[HQ_X_ALT];
+  t.tol = 1e-12;
+  hq_trim_problem *p = hq_trim_alloc(ac, &t, &d);
+  if (!p) return d.status;
+  hq_status s = hq_trim_solve(p, NULL, rs, &d);
+  hq_trim_free(p);
+  return s;
+}
+
+/* Two routes to one steady state: a steady-heading sideslip flown by the pilot (rudder on the
+ * sideslip, ailerons on the bank with the start's heading held, elevator on the flight path,
+ * throttle on the airspeed), settled after 120 s, against the static steady-heading sideslip
+ * trim at the speed, sideslip and flight path it settled at: the same deflections. */
+static void test_steady_heading_sideslip(const hq_model *m, const hq_aircraft *ac, const hq_trim_result *r0)
+{
+  hq_diag d;
+  hq_pilot_settings set;
+  hq_pilot_settings_init(&set);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_SIDESLIP, "rudder", 0, &d) == HQ_OK);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_BANK, "aileron", 0, &d) == HQ_OK);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_FLIGHT_PATH, "elevator", 0, &d) == HQ_OK);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_AIRSPEED, "throttle", r0->x[HQ_X_VT], &d) == HQ_OK);
+  set.loop[0].change = (hq_sim_input){.shape = HQ_SIM_RAMP, .start = 1, .amplitude = 4 * DEG, .width = 2};
+  set.loop[0].kp = 20; /* the F-16's, as in test_sideslip_hold */
+  set.loop[0].kd = 5;
+  set.loop[1].heading_gain = 2;
+  hq_pilot *p = hq_pilot_alloc(ac, &set, r0->x, r0->u, &d);
+  CHECK(p != NULL);
+  if (!p) return;
+  hq_sim_result res;
+  hq_sim_history *h = fly(ac, p, r0, HQ_SIM_RK4, 120, &res);
+  hq_trim_result rs;
+  if (h && static_sideslip(ac, res.x, res.u, &rs) == HQ_OK) {
+    const char *eff[] = {"aileron", "rudder", "elevator"};
+    printf("steady-heading sideslip flown 120 s: VT %.3f ft/s, beta %.4f deg, bank %.4f deg (static %.4f), heading "
+           "%.3f deg\n", res.x[HQ_X_VT] / FT, res.x[HQ_X_BETA] / DEG, res.x[HQ_X_PHI] / DEG, rs.x[HQ_X_PHI] / DEG,
+           res.x[HQ_X_PSI] / DEG);
+    for (int k = 0; k < 3; k++) {
+      int e = hq_model_effector(m, eff[k]);
+      double flown = last(h, eff[k]);
+      printf("  %-8s flown %.5f deg, static trim %.5f deg\n", eff[k], flown / DEG, rs.out.deflection[e] / DEG);
+      /* 0.02 deg: the settling left after 120 s is below 0.002 deg (the issue asks 0.1 deg) */
+      CHECK_ABS(flown, rs.out.deflection[e], 0.02 * DEG);
+    }
+    CHECK_ABS(res.x[HQ_X_PHI], rs.x[HQ_X_PHI], 0.05 * DEG);
+    CHECK(fabs(res.x[HQ_X_R]) < 0.01 * DEG);   /* a steady heading */
+  } else {
+    CHECK(0);
+  }
+  hq_sim_history_free(h);
+  hq_pilot_free(p);
+}
+
+/* A climb of 2 deg flown with the elevator at held speed settles at 2 deg, the speed where the
+ * proportional loop's law puts it. */
+static void test_flight_path_change(const hq_aircraft *ac, const hq_trim_result *r0)
+{
+  hq_diag d;
+  hq_pilot_settings set;
+  hq_pilot_settings_init(&set);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_FLIGHT_PATH, "elevator", 0, &d) == HQ_OK);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_AIRSPEED, "throttle", r0->x[HQ_X_VT], &d) == HQ_OK);
+  set.loop[0].change = (hq_sim_input){.shape = HQ_SIM_RAMP, .start = 1, .amplitude = 2 * DEG, .width = 2};
+  hq_pilot *p = hq_pilot_alloc(ac, &set, r0->x, r0->u, &d);
+  CHECK(p != NULL);
+  if (!p) return;
+  hq_sim_result res;
+  hq_sim_history *h = fly(ac, p, r0, HQ_SIM_RK4, 150, &res);
+  if (h) {
+    printf("climb of 2 deg at held speed, 150 s: gamma %.4f deg, VT %.2f ft/s (from %.2f)\n", last(h, "gamma") / DEG,
+           last(h, "VT") / FT, r0->x[HQ_X_VT] / FT);
+    CHECK_ABS(last(h, "gamma"), 2 * DEG, 0.05 * DEG);
+    /* the proportional speed loop's settled offset: VT_ref - VT = (throttle - throttle_trim) / (sign kp) */
+    int it = hq_model_input(ac->model, "throttle");
+    double want = r0->x[HQ_X_VT] - (last(h, "throttle_input") - r0->u[it]) / (hq_pilot_loop_sign(p, 1) * set.loop[1].kp);
+    printf("  VT %.4f ft/s, the law's settled speed %.4f ft/s\n", last(h, "VT") / FT, want / FT);
+    CHECK_ABS(last(h, "VT"), want, 0.02 * FT);   /* the phugoid's settling left after 150 s */
+  }
+  hq_sim_history_free(h);
+  hq_pilot_free(p);
+}
+
 /* At the first sample the recorded inputs are the law evaluated by hand: e = 0 at the trim,
  * so u = u_trim; a reference that starts at 2 deg gives u = u_trim + sign kp 2 deg there. */
 static void test_law_by_hand(const hq_model *m, const hq_aircraft *ac, const hq_trim_result *r0)
@@ -178,6 +272,9 @@ static void test_bad_settings(const hq_aircraft *ac, const hq_trim_result *r0)
   CHECK(hq_pilot_add_loop(&set, HQ_PILOT_SIDESLIP, "rudder", 0, &d) == HQ_OK);
   set.loop[0].tau_d = 0;
   CHECK(hq_pilot_alloc(ac, &set, r0->x, r0->u, &d) == NULL && strstr(d.message, "time constant"));
+  set.loop[0].heading_gain = 1;   /* a heading gain on a sideslip loop */
+  CHECK(hq_pilot_alloc(ac, &set, r0->x, r0->u, &d) == NULL && strstr(d.message, "bank loops only"));
+  set.loop[0].heading_gain = 0;
   set.loop[0].tau_d = 0.05;
   CHECK(hq_pilot_add_loop(&set, HQ_PILOT_BANK, "throttle", 0, &d) == HQ_OK);
   CHECK(hq_pilot_alloc(ac, &set, r0->x, r0->u, &d) == NULL && strstr(d.message, "no effect"));
@@ -203,6 +300,8 @@ int main(void)
   if (trim(&ac, HQ_TRIM_STRAIGHT, NAN, &r0) == HQ_OK) {
     test_bank_change(m, &ac, &r0);
     test_sideslip_hold(m, &ac, &r0);
+    test_steady_heading_sideslip(m, &ac, &r0);
+    test_flight_path_change(&ac, &r0);
     test_law_by_hand(m, &ac, &r0);
     test_bad_settings(&ac, &r0);
   }
