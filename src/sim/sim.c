@@ -76,8 +76,7 @@ static hq_status check_options(const hq_sim_options *o, hq_diag *d)
 hq_status hq_sim_make_driver(hq_sim *s, hq_diag *d)
 {
   const hq_sim_options *o = &s->opt;
-  if (s->drv) gsl_odeiv2_driver_free(s->drv);
-  s->drv = NULL;
+  size_t dim = s->sys.dimension;
   s->sys.dimension = (size_t)hq_sim_nstates(s);
   if (o->method == HQ_SIM_RK4) return HQ_OK;
   const gsl_odeiv2_step_type *T = o->method == HQ_SIM_RK4_GSL ? gsl_odeiv2_step_rk4
@@ -86,8 +85,13 @@ hq_status hq_sim_make_driver(hq_sim *s, hq_diag *d)
                                                               : gsl_odeiv2_step_rk8pd;
   /* a fixed step must never be rejected by the error control: give rk4-gsl a tolerance it meets */
   double ea = o->method == HQ_SIM_RK4_GSL ? 1e100 : o->eps_abs, er = o->method == HQ_SIM_RK4_GSL ? 0 : o->eps_rel;
-  s->drv = gsl_odeiv2_driver_alloc_y_new(&s->sys, T, o->dt, ea, er);
-  if (!s->drv) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory for the GSL integrator");
+  gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&s->sys, T, o->dt, ea, er);
+  if (!drv) { /* the old driver stays, for the old size */
+    s->sys.dimension = dim;
+    return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory for the GSL integrator");
+  }
+  if (s->drv) gsl_odeiv2_driver_free(s->drv);
+  s->drv = drv;
   return HQ_OK;
 }
 
@@ -98,12 +102,18 @@ hq_status hq_sim_set_controller(hq_sim *s, const hq_sim_controller_type *T, cons
   if (T && (nstates < 0 || nstates > HQ_SIM_MAX_CONTROLLER_STATES))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "controller '%s': %d states (0 to %d)", T->name, nstates,
                        HQ_SIM_MAX_CONTROLLER_STATES);
+  int nc = T ? nstates : 0, nc_old = s->nc;
+  if (nc != nc_old) {
+    s->nc = nc;
+    hq_status st = hq_sim_make_driver(s, d);
+    if (st) { /* unchanged: the controller it had, for the size it has */
+      s->nc = nc_old;
+      return st;
+    }
+  }
   s->ctl_type = T;
   s->ctl = T ? ctl : NULL;
-  int nc = T ? nstates : 0;
-  if (nc == s->nc) return HQ_OK;
-  s->nc = nc;
-  return hq_sim_make_driver(s, d);
+  return HQ_OK;
 }
 
 hq_sim *hq_sim_alloc(const hq_aircraft *ac, const hq_sim_options *o, hq_diag *d)
