@@ -14,6 +14,7 @@
 #include "hqkit/sim.h"
 #include "hqkit/trim.h"
 #include "load_model.h"
+#include "trim_target.h"
 
 #define FT 0.3048
 #define DEG (M_PI / 180.0)
@@ -54,14 +55,7 @@ static hq_status trim(const hq_aircraft *ac, hq_trim_result *r)
   hq_trim_target_init(&t);
   t.vt = 502 * FT;
   t.tol = 1e-12;
-  hq_diag d;
-  hq_trim_problem *p = hq_trim_alloc(ac, &t, &d);
-  CHECK(p != NULL);
-  if (!p) return HQ_EUSAGE;
-  hq_status s = hq_trim_solve(p, NULL, r, &d);
-  if (s) fprintf(stderr, "trim: %s\n", d.message);
-  hq_trim_free(p);
-  return s;
+  return trim_solve_target(ac, &t, r);
 }
 
 static hq_statespace *linearize(const hq_aircraft *ac, const hq_trim_result *r)

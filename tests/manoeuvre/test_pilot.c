@@ -9,6 +9,7 @@
 #include "hqkit/manoeuvre.h"
 #include "hqkit/trim.h"
 #include "load_model.h"
+#include "trim_target.h"
 
 #define FT 0.3048
 #define DEG (M_PI / 180.0)
@@ -21,14 +22,7 @@ static hq_status trim(const hq_aircraft *ac, hq_trim_kind kind, double beta, hq_
   t.vt = 502 * FT;
   t.beta = beta;
   t.tol = 1e-12;
-  hq_diag d;
-  hq_trim_problem *p = hq_trim_alloc(ac, &t, &d);
-  CHECK(p != NULL);
-  if (!p) return HQ_EUSAGE;
-  hq_status s = hq_trim_solve(p, NULL, r, &d);
-  if (s) fprintf(stderr, "trim: %s\n", d.message);
-  hq_trim_free(p);
-  return s;
+  return trim_solve_target(ac, &t, r);
 }
 
 static double last(const hq_sim_history *h, const char *name)
@@ -135,7 +129,6 @@ static hq_status static_sideslip(const hq_aircraft *ac, const double *x, const d
 {
   double xd[HQ_AC_MAX_STATES];
   hq_outputs y;
-  hq_diag d;
   if (hq_dynamics_eval(ac, x, u, xd, &y)) return HQ_ENUMERIC;
   hq_trim_target t;
   hq_trim_target_init(&t);
@@ -145,11 +138,7 @@ static hq_status static_sideslip(const hq_aircraft *ac, const double *x, const d
   t.gamma = y.gamma;
   t.altitude = x[HQ_X_ALT];
   t.tol = 1e-12;
-  hq_trim_problem *p = hq_trim_alloc(ac, &t, &d);
-  if (!p) return d.status;
-  hq_status s = hq_trim_solve(p, NULL, rs, &d);
-  hq_trim_free(p);
-  return s;
+  return trim_solve_target(ac, &t, rs);
 }
 
 /* Two routes to one steady state: a steady-heading sideslip flown by the pilot (rudder on the
