@@ -39,8 +39,9 @@ typedef struct {
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
   double heading_gain;        /* bank loops: rad of bank per rad of heading error from the start's
                                  heading (a steady heading); 0: none */
-  hq_sim_input change;        /* a change of the reference (step, ramp, ...; amplitude in rad);
-                                 shape HQ_SIM_STEP with amplitude 0 for none (input is not used) */
+  hq_sim_input change;        /* a change of the reference (step, ramp, ..., or a table whose
+                                 points the caller keeps); amplitude in rad; shape HQ_SIM_STEP with
+                                 amplitude 0 for none (its input field is not used) */
 } hq_pilot_loop;
 
 typedef struct {
@@ -79,6 +80,107 @@ int hq_pilot_loop_sign(const hq_pilot *p, int k);
 /* Seconds of the history during which loop k's input sat at its range (from the pilot input's
  * "<input>_input" column); 0 when it never did. */
 double hq_pilot_saturation(const hq_pilot *p, int k, const hq_sim_history *h);
+
+/* ---- the sizing manoeuvres (spec/method.md section 6) ---------------------------------------
+ *
+ * A manoeuvre is flown from a trim (x0, u0) of an aircraft: its type plans the run (the pilot's
+ * loops, input schedules, events, duration) and checks the history against its requirement;
+ * the runner flies it and adds what every manoeuvre reports: the largest deflection and rate of
+ * every surface, whether every surface stayed inside its stops (the method's "inside the
+ * deflection limits"), the time each loop's input sat at its range. A manoeuvre without a run
+ * (the trim margin) is checked from the trim alone. */
+
+#define HQ_MANOEUVRE_MAX_CHECKS 8
+
+/* How the manoeuvres are flown: the pilot inputs per axis, the pilot's gains, the step. */
+typedef struct {
+  char roll[HQ_NAME_MAX], yaw[HQ_NAME_MAX], pitch[HQ_NAME_MAX], thrust[HQ_NAME_MAX]; /* "aileron", ... */
+  hq_pilot_gains gains;       /* bank and sideslip loops: the method's by default */
+  double kp_path, kd_path;    /* flight-path loop (pitch input), rad/rad and rad/(rad/s) */
+  double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
+  double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */
+  double dt;                  /* s, the integration step (RK4) */
+  double settle;              /* s, the duration of a steady manoeuvre */
+} hq_manoeuvre_settings;
+
+/* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop
+ * for path and speed; heading gain 2; dt 0.01 s; settle 60 s. */
+void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s);
+
+typedef struct {
+  const hq_aircraft *ac;
+  const double *x0, *u0;      /* the trim the manoeuvre starts from */
+  const hq_manoeuvre_settings *set;
+} hq_manoeuvre_setup;
+
+/* What a type's plan gives the runner. */
+typedef struct {
+  hq_pilot_settings pilot;
+  int ninputs;
+  hq_sim_input in[4];         /* schedules on pilot inputs (direct law) */
+  int nevents;
+  hq_sim_event ev[2];
+  double t_end;               /* s; 0: no run (checked from the trim) */
+  double param[8];            /* the type's own numbers (a commanded sideslip, a reversal time) */
+  double table_t[8], table_v[8]; /* room for one reference table of a loop */
+} hq_manoeuvre_plan;
+
+typedef struct {
+  char name[48];              /* "bank held", "time -30 to +30 deg", "inside the stops" */
+  char unit[8];               /* of value, limit and margin as printed: "deg", "s", "g" */
+  double value, limit;        /* SI: the worst value reached and the requirement's bound */
+  double margin;              /* SI, >= 0 when met: how far inside the bound */
+  double time;                /* s: when the worst value, or the first violation, occurred */
+  int met;
+} hq_manoeuvre_check;
+
+struct hq_manoeuvre_type;
+
+typedef struct {
+  const struct hq_manoeuvre_type *type;
+  int met;                    /* every check met */
+  int first_failed;           /* the check that failed first (earliest time), or -1 */
+  int nchecks;
+  hq_manoeuvre_check check[HQ_MANOEUVRE_MAX_CHECKS];
+  double max_deflection[HQ_AC_MAX_EFFECTORS]; /* rad: the deflection of largest magnitude (signed) */
+  double max_rate[HQ_AC_MAX_EFFECTORS];       /* rad/s: the largest deflection rate's magnitude */
+  double saturated[HQ_PILOT_MAX_LOOPS];       /* s each loop's input sat at its range */
+  int nloops;
+  char loop_input[HQ_PILOT_MAX_LOOPS][HQ_NAME_MAX];
+  hq_sim_result run;          /* how the run ended (stop and reason); zero without a run */
+} hq_manoeuvre_result;
+
+typedef struct hq_manoeuvre_type {
+  const char *name;           /* "steady-heading-sideslip" */
+  const char *requirement;    /* for people */
+  const char *source;
+  const char *sizes;          /* the surfaces it sizes: "rudder, aileron" */
+  hq_status (*plan)(const hq_manoeuvre_setup *c, hq_manoeuvre_plan *p, hq_diag *d);
+  /* The type's checks into r (h NULL for a manoeuvre without a run). */
+  void (*check)(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
+                hq_manoeuvre_result *r);
+} hq_manoeuvre_type;
+
+/* The library: count, i-th, by name (NULL if none). */
+int hq_manoeuvre_count(void);
+const hq_manoeuvre_type *hq_manoeuvre_at(int i);
+const hq_manoeuvre_type *hq_manoeuvre_find(const char *name);
+
+/* Fly manoeuvre T from the setup's trim. r is filled always; *hist (may be NULL) receives the
+ * time history (hq_sim_history_free it; NULL for a manoeuvre without a run). A run that stops
+ * early (divergence, a table's range) is a result, not met, with the failing check "run
+ * completed" at the stop's time and the reason in r->run.reason. Errors: HQ_EUSAGE for settings
+ * the aircraft cannot fly (an input it does not have), HQ_ENOMEM. */
+hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup *c, hq_manoeuvre_result *r,
+                           hq_sim_history **hist, hq_diag *d);
+
+/* For the types' checks: append a check (value and limit SI; met when margin >= 0). */
+void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,
+                            double margin, double time);
+/* The calibrated airspeed (ISA) of the trim state x (m/s). */
+double hq_manoeuvre_cas(const double *x);
+/* The flight-path angle of a state (rad). */
+double hq_manoeuvre_gamma(const double *x);
 
 #ifdef __cplusplus
 }

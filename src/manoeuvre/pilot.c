@@ -84,11 +84,18 @@ static hq_status check_loop(const hq_aircraft *ac, const hq_pilot_loop *l, int k
   if (!isfinite(l->reference))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the reference is not finite", k + 1, what);
   const hq_sim_input *c = &l->change;
-  if ((unsigned)c->shape >= HQ_SIM_TABLE || !isfinite(c->start) || !isfinite(c->amplitude) ||
-      (c->shape != HQ_SIM_STEP && !(c->width > 0 && isfinite(c->width))))
+  if (c->shape == HQ_SIM_TABLE) {
+    int ok = c->npoints >= 1 && c->t && c->v && isfinite(c->start);
+    for (int i = 0; ok && i < c->npoints; i++) ok = isfinite(c->t[i]) && isfinite(c->v[i]) && (i == 0 || c->t[i] > c->t[i - 1]);
+    if (!ok)
+      return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the reference table needs points with finite "
+                         "values at strictly increasing times", k + 1, what);
+  } else if ((unsigned)c->shape > HQ_SIM_TABLE || !isfinite(c->start) || !isfinite(c->amplitude) ||
+             (c->shape != HQ_SIM_STEP && !(c->width > 0 && isfinite(c->width)))) {
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0,
-                       "pilot loop %d (%s): the reference change needs a shape other than a table, a finite start and "
-                       "amplitude and, but for a step, a positive width", k + 1, what);
+                       "pilot loop %d (%s): the reference change needs a finite start and amplitude and, but for a "
+                       "step, a positive width", k + 1, what);
+  }
   if (hq_model_input(ac->model, l->input) < 0)
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): model '%s' has no pilot input '%s'", k + 1, what,
                        ac->model->name, l->input);
@@ -152,13 +159,16 @@ static double measure(hq_pilot_variable var, const double *x)
   case HQ_PILOT_BANK: return x[HQ_X_PHI];
   case HQ_PILOT_SIDESLIP: return x[HQ_X_BETA];
   case HQ_PILOT_AIRSPEED: return x[HQ_X_VT];
-  default: {
-    double vt = x[HQ_X_VT], a = x[HQ_X_ALPHA], b = x[HQ_X_BETA], ph = x[HQ_X_PHI], th = x[HQ_X_THETA];
-    double u = vt * cos(a) * cos(b), v = vt * sin(b), w = vt * sin(a) * cos(b);
-    double climb = u * sin(th) - v * sin(ph) * cos(th) - w * cos(ph) * cos(th);
-    return asin(hq_clamp(climb / vt, -1.0, 1.0));
+  default: return hq_manoeuvre_gamma(x);
   }
-  }
+}
+
+double hq_manoeuvre_gamma(const double *x)
+{
+  double vt = x[HQ_X_VT], a = x[HQ_X_ALPHA], b = x[HQ_X_BETA], ph = x[HQ_X_PHI], th = x[HQ_X_THETA];
+  double u = vt * cos(a) * cos(b), v = vt * sin(b), w = vt * sin(a) * cos(b);
+  double climb = u * sin(th) - v * sin(ph) * cos(th) - w * cos(ph) * cos(th);
+  return asin(hq_clamp(climb / vt, -1.0, 1.0));
 }
 
 static void pilot_start(const void *ctl, const hq_aircraft *ac, const double *x0, const double *u0, double *xc0)

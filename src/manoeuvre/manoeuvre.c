@@ -1,0 +1,199 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The manoeuvre runner: plan, fly with the offline pilot, the checks every manoeuvre reports
+ * (surfaces inside their stops, largest deflections and rates, saturated loops), the type's
+ * own checks; and the library's index. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hqkit/atmos.h"
+#include "hqkit/manoeuvre.h"
+#include "manoeuvre_types.h"
+
+#define DEG (M_PI / 180.0)
+
+static const hq_manoeuvre_type *const library[] = {
+  &hq_manoeuvre_trim_margin, &hq_manoeuvre_steady_heading_sideslip, &hq_manoeuvre_bank_to_bank,
+};
+#define NLIB ((int)(sizeof library / sizeof library[0]))
+
+int hq_manoeuvre_count(void) { return NLIB; }
+const hq_manoeuvre_type *hq_manoeuvre_at(int i) { return i >= 0 && i < NLIB ? library[i] : NULL; }
+
+const hq_manoeuvre_type *hq_manoeuvre_find(const char *name)
+{
+  for (int i = 0; name && i < NLIB; i++)
+    if (strcmp(library[i]->name, name) == 0) return library[i];
+  return NULL;
+}
+
+void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s)
+{
+  memset(s, 0, sizeof *s);
+  snprintf(s->roll, sizeof s->roll, "aileron");
+  snprintf(s->yaw, sizeof s->yaw, "rudder");
+  snprintf(s->pitch, sizeof s->pitch, "elevator");
+  snprintf(s->thrust, sizeof s->thrust, "throttle");
+  s->gains = hq_pilot_method_gains;
+  hq_pilot_settings tmp;
+  hq_pilot_settings_init(&tmp);
+  hq_pilot_add_loop(&tmp, HQ_PILOT_FLIGHT_PATH, "x", 0, NULL);
+  hq_pilot_add_loop(&tmp, HQ_PILOT_AIRSPEED, "x", 0, NULL);
+  s->kp_path = tmp.loop[0].kp, s->kd_path = tmp.loop[0].kd;
+  s->kp_speed = tmp.loop[1].kp, s->kd_speed = tmp.loop[1].kd;
+  s->heading_gain = 2.0;
+  s->dt = 0.01;
+  s->settle = 60.0;
+}
+
+void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,
+                            double margin, double time)
+{
+  if (r->nchecks >= HQ_MANOEUVRE_MAX_CHECKS) return;   /* the types add fewer: a bound, not a case */
+  hq_manoeuvre_check *c = &r->check[r->nchecks++];
+  snprintf(c->name, sizeof c->name, "%s", name);
+  snprintf(c->unit, sizeof c->unit, "%s", unit);
+  c->value = value;
+  c->limit = limit;
+  c->margin = margin;
+  c->time = time;
+  c->met = margin >= 0;
+}
+
+double hq_manoeuvre_cas(const double *x)
+{
+  hq_atmos_state isa;
+  double cas = NAN;
+  if (hq_atmos_isa(x[HQ_X_ALT], 0, &isa, NULL) ||
+      hq_atmos_convert(&isa, HQ_AIRSPEED_TAS, x[HQ_X_VT], HQ_AIRSPEED_CAS, &cas, NULL))
+    return NAN;
+  return cas;
+}
+
+/* Largest deflection and rate of every surface, and whether each stayed inside its stops. */
+static void surface_checks(const hq_aircraft *ac, const hq_sim_history *h, hq_manoeuvre_result *r)
+{
+  const hq_model *m = ac->model;
+  int ct = hq_sim_history_column(h, "time");
+  const double *t = hq_sim_history_col(h, ct);
+  double worst = INFINITY, worst_t = 0, worst_v = 0, worst_lim = 0, first_contact = NAN;
+  for (int k = 0; k < m->neffectors; k++) {
+    const hq_effector *e = &m->effectors[k];
+    int c = hq_sim_history_column(h, e->name);
+    if (c < 0) continue;
+    const double *v = hq_sim_history_col(h, c);
+    double big = 0, rate = 0;
+    for (size_t i = 0; i < h->n; i++) {
+      if (fabs(v[i]) > fabs(big)) big = v[i];
+      if (i > 0 && t[i] > t[i - 1]) rate = fmax(rate, fabs(v[i] - v[i - 1]) / (t[i] - t[i - 1]));
+      /* inside the stops: the smaller distance to either, over the run */
+      double room = fmin(e->max - v[i], v[i] - e->min);
+      if (room < worst) worst = room, worst_t = t[i], worst_v = v[i], worst_lim = v[i] >= 0 ? e->max : e->min;
+      if (!(room > 0) && (isnan(first_contact) || t[i] < first_contact)) first_contact = t[i];
+    }
+    r->max_deflection[k] = big;
+    r->max_rate[k] = rate;
+  }
+  /* a surface on its stop is outside the limits the manoeuvre must be met in */
+  if (m->neffectors)
+    hq_manoeuvre_add_check(r, "inside the stops", "deg", worst_v, worst_lim, worst > 0 ? worst : -1e-12,
+                           isnan(first_contact) ? worst_t : first_contact);
+}
+
+static void conclude(hq_manoeuvre_result *r)
+{
+  r->met = 1;
+  r->first_failed = -1;
+  for (int i = 0; i < r->nchecks; i++)
+    if (!r->check[i].met) {
+      r->met = 0;
+      if (r->first_failed < 0 || r->check[i].time < r->check[r->first_failed].time) r->first_failed = i;
+    }
+}
+
+hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup *c, hq_manoeuvre_result *r,
+                           hq_sim_history **hist, hq_diag *d)
+{
+  memset(r, 0, sizeof *r);
+  r->type = T;
+  r->first_failed = -1;
+  if (hist) *hist = NULL;
+  if (!T || !c || !c->ac || !c->x0 || !c->u0 || !c->set)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "manoeuvre: NULL argument");
+  hq_manoeuvre_plan plan;
+  memset(&plan, 0, sizeof plan);
+  hq_pilot_settings_init(&plan.pilot);
+  hq_status s = T->plan(c, &plan, d);
+  if (s) return s;
+  if (!(plan.t_end > 0)) { /* checked from the trim alone */
+    T->check(c, &plan, NULL, r);
+    conclude(r);
+    return HQ_OK;
+  }
+  hq_pilot *pilot = hq_pilot_alloc(c->ac, &plan.pilot, c->x0, c->u0, d);
+  if (!pilot) return d ? d->status : HQ_EUSAGE;
+  hq_sim_options o;
+  hq_sim_options_default(&o);
+  o.dt = c->set->dt;
+  o.t_end = plan.t_end;
+  hq_sim *sim = hq_sim_alloc(c->ac, &o, d);
+  hq_sim_history *h = NULL;
+  if (!sim) { s = d ? d->status : HQ_ENOMEM; goto done; }
+  if ((s = hq_pilot_attach(pilot, sim, d))) goto done;
+  for (int i = 0; i < plan.ninputs; i++)
+    if ((s = hq_sim_add_input(sim, &plan.in[i], d))) goto done;
+  for (int i = 0; i < plan.nevents; i++)
+    if ((s = hq_sim_add_event(sim, &plan.ev[i], d))) goto done;
+  if (!(h = hq_sim_history_alloc(sim))) { s = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "manoeuvre: out of memory"); goto done; }
+  hq_diag run_d;
+  hq_status run = hq_sim_run(sim, c->x0, c->u0, h, NULL, &r->run, &run_d);
+  if (run == HQ_EUSAGE || run == HQ_ENOMEM) { s = run; if (d) *d = run_d; goto done; }
+  r->nloops = plan.pilot.nloops;
+  for (int k = 0; k < plan.pilot.nloops; k++) {
+    r->saturated[k] = hq_pilot_saturation(pilot, k, h);
+    snprintf(r->loop_input[k], sizeof r->loop_input[k], "%s", plan.pilot.loop[k].input);
+  }
+  if (r->run.stop != HQ_SIM_COMPLETED) /* the run's end is the first failure; the history up to it stays */
+    hq_manoeuvre_add_check(r, "run completed", "s", r->run.t, plan.t_end, r->run.t - plan.t_end, r->run.t);
+  surface_checks(c->ac, h, r);
+  T->check(c, &plan, h, r);
+  conclude(r);
+  s = HQ_OK;
+done:
+  if (hist && !s) *hist = h;
+  else hq_sim_history_free(h);
+  hq_sim_free(sim);
+  hq_pilot_free(pilot);
+  return s;
+}
+
+hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v, double reference,
+                                hq_pilot_settings *p, hq_diag *d)
+{
+  const hq_manoeuvre_settings *s = c->set;
+  const char *input = v == HQ_PILOT_BANK ? s->roll : v == HQ_PILOT_SIDESLIP ? s->yaw : v == HQ_PILOT_FLIGHT_PATH ? s->pitch
+                                                                                                                : s->thrust;
+  hq_status st = hq_pilot_add_loop(p, v, input, reference, d);
+  if (st) return st;
+  hq_pilot_loop *l = &p->loop[p->nloops - 1];
+  switch (v) {
+  case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank; break;
+  case HQ_PILOT_SIDESLIP: l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip; break;
+  case HQ_PILOT_FLIGHT_PATH: l->kp = s->kp_path, l->kd = s->kd_path; break;
+  default: l->kp = s->kp_speed, l->kd = s->kd_speed; break;
+  }
+  return HQ_OK;
+}
+
+hq_status hq_manoeuvre_hold_path_and_speed(const hq_manoeuvre_setup *c, double gamma, hq_pilot_settings *p,
+                                           hq_diag *d)
+{
+  hq_status s = hq_manoeuvre_add_loop(c, HQ_PILOT_FLIGHT_PATH, gamma, p, d);
+  return s ? s : hq_manoeuvre_add_loop(c, HQ_PILOT_AIRSPEED, c->x0[HQ_X_VT], p, d);
+}
+
+const double *hq_manoeuvre_column(const hq_sim_history *h, const char *name)
+{
+  int k = hq_sim_history_column(h, name);
+  return k >= 0 ? hq_sim_history_col(h, k) : NULL;
+}

@@ -1,0 +1,23 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The manoeuvres of the library, one per file (private to src/manoeuvre). */
+#ifndef HQKIT_MANOEUVRE_TYPES_H
+#define HQKIT_MANOEUVRE_TYPES_H
+
+#include "hqkit/manoeuvre.h"
+
+extern const hq_manoeuvre_type hq_manoeuvre_trim_margin;
+extern const hq_manoeuvre_type hq_manoeuvre_steady_heading_sideslip;
+extern const hq_manoeuvre_type hq_manoeuvre_bank_to_bank;
+
+/* The loops of a steady run: the flight path and the airspeed held at the trim's, with the
+ * settings' pitch and thrust inputs and gains (what makes a run settle at a static trim). */
+hq_status hq_manoeuvre_hold_path_and_speed(const hq_manoeuvre_setup *c, double gamma, hq_pilot_settings *p,
+                                           hq_diag *d);
+/* Add a loop with the settings' input and gains for its variable. */
+hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v, double reference,
+                                hq_pilot_settings *p, hq_diag *d);
+
+/* Index of a history column (the runner's histories always have the state and effector ones). */
+const double *hq_manoeuvre_column(const hq_sim_history *h, const char *name);
+
+#endif

@@ -1,0 +1,212 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The manoeuvre library on the F-16 (models/f16) at its nominal trim (502 ft/s, sea level):
+ * the index; the trim margin against the trim's own deflection; the steady-heading sideslip's
+ * settled deflections against the static sideslip trim at the state it settled at (two routes)
+ * and its verdict (the F-16 needs far more than 2 deg of bank to hold a 30 kt crosswind's
+ * sideslip); bank-to-bank met with the time it took; a run that diverges ends with its reason
+ * as the first failed check; settings the aircraft cannot fly. */
+#include <gsl/gsl_errno.h>
+
+#include "check.h"
+#include "hqkit/manoeuvre.h"
+#include "load_model.h"
+#include "trim_target.h"
+
+#define FT 0.3048
+#define DEG (M_PI / 180.0)
+#define KT (1852.0 / 3600.0)
+
+static hq_manoeuvre_settings f16_settings(void)
+{
+  hq_manoeuvre_settings s;
+  hq_manoeuvre_settings_default(&s);
+  /* the method's rudder gains limit-cycle on the F-16 (test_pilot.c); 60 and 15 still do, 40 and
+   * 10 leave a proportional offset of 6 % of the crosswind's sideslip */
+  s.gains.kp_sideslip = 40;
+  s.gains.kd_sideslip = 10;
+  return s;
+}
+
+static double last(const hq_sim_history *h, const char *name)
+{
+  int c = hq_sim_history_column(h, name);
+  return c >= 0 && h->n ? hq_sim_history_col(h, c)[h->n - 1] : NAN;
+}
+
+static const hq_manoeuvre_check *find_check(const hq_manoeuvre_result *r, const char *name)
+{
+  for (int i = 0; i < r->nchecks; i++)
+    if (strcmp(r->check[i].name, name) == 0) return &r->check[i];
+  return NULL;
+}
+
+static void print_result(const hq_manoeuvre_result *r)
+{
+  printf("%s: %s", r->type->name, r->met ? "met" : "not met");
+  if (r->first_failed >= 0) printf(" (first failed: %s at %.2f s)", r->check[r->first_failed].name, r->check[r->first_failed].time);
+  printf("\n");
+  for (int i = 0; i < r->nchecks; i++) {
+    const hq_manoeuvre_check *c = &r->check[i];
+    double k = strcmp(c->unit, "deg") == 0 ? 1 / DEG : 1;
+    printf("  %-22s value %9.4f %s, limit %9.4f, margin %9.4f %s\n", c->name, c->value * k, c->unit, c->limit * k,
+           c->margin * k, c->met ? "" : "(not met)");
+  }
+}
+
+static void test_index(void)
+{
+  CHECK(hq_manoeuvre_count() >= 3);
+  for (int i = 0; i < hq_manoeuvre_count(); i++) {
+    const hq_manoeuvre_type *T = hq_manoeuvre_at(i);
+    CHECK(T && T->name && T->requirement && T->source && T->sizes && T->plan && T->check);
+    CHECK(hq_manoeuvre_find(T->name) == T);
+  }
+  CHECK(hq_manoeuvre_at(hq_manoeuvre_count()) == NULL);
+  CHECK(hq_manoeuvre_find("loop-the-loop") == NULL);
+}
+
+static void test_trim_margin(const hq_manoeuvre_setup *c, const hq_trim_result *r0)
+{
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = (hq_sim_history *)1;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("trim-margin"), c, &r, &h, &d) == HQ_OK);
+  CHECK(h == NULL);   /* no run */
+  print_result(&r);
+  int ee = hq_model_effector(c->ac->model, "elevator");
+  const hq_manoeuvre_check *k = find_check(&r, "pitch surfaces at trim");
+  CHECK(k && r.met);
+  if (k) {
+    CHECK_ABS(k->value, r0->out.deflection[ee], 1e-12);   /* the trim's own elevator */
+    CHECK_ABS(k->margin, 20 * DEG - fabs(r0->out.deflection[ee]), 1e-12);
+  }
+}
+
+static void test_steady_heading_sideslip(const hq_manoeuvre_setup *c)
+{
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = NULL;
+  hq_manoeuvre_settings s = *c->set;
+  s.settle = 240;   /* the phugoid, held by the speed and path loops, settles slowly */
+  hq_manoeuvre_setup c2 = *c;
+  c2.set = &s;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("steady-heading-sideslip"), &c2, &r, &h, &d) == HQ_OK);
+  if (!h) { CHECK(0); return; }
+  print_result(&r);
+  /* the commanded sideslip: asin(30 kt / V_CAS), V_CAS = TAS at sea level */
+  const hq_manoeuvre_check *b = find_check(&r, "sideslip reached"), *ph = find_check(&r, "bank held");
+  CHECK(b && ph);
+  if (b) CHECK_REL(b->limit, asin(30 * KT / (502 * FT)), 1e-9, 0);
+  if (b) CHECK(b->met);
+  if (ph) CHECK(!ph->met && ph->value > 5 * DEG);  /* the F-16 banks about 16 deg for it */
+  CHECK(!r.met && r.check[r.first_failed].met == 0);
+  /* two routes: the static sideslip trim at the state the run settled at */
+  hq_trim_target t;
+  hq_trim_target_init(&t);
+  t.kind = HQ_TRIM_SIDESLIP;
+  t.vt = r.run.x[HQ_X_VT];
+  t.beta = r.run.x[HQ_X_BETA];
+  t.gamma = hq_manoeuvre_gamma(r.run.x);
+  t.altitude = r.run.x[HQ_X_ALT];
+  t.tol = 1e-12;
+  hq_trim_result rs;
+  if (trim_solve_target(c->ac, &t, &rs) == HQ_OK) {
+    const char *eff[] = {"aileron", "rudder", "elevator"};
+    for (int k = 0; k < 3; k++) {
+      int e = hq_model_effector(c->ac->model, eff[k]);
+      printf("  %-8s settled %.5f deg, static trim %.5f deg\n", eff[k], last(h, eff[k]) / DEG, rs.out.deflection[e] / DEG);
+      CHECK_ABS(last(h, eff[k]), rs.out.deflection[e], 0.02 * DEG);   /* the issue asks 0.1 deg */
+    }
+    CHECK_ABS(r.run.x[HQ_X_PHI], rs.x[HQ_X_PHI], 0.05 * DEG);
+  } else {
+    CHECK(0);
+  }
+  hq_sim_history_free(h);
+}
+
+static void test_bank_to_bank(const hq_manoeuvre_setup *c)
+{
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("bank-to-bank"), c, &r, &h, &d) == HQ_OK);
+  if (!h) { CHECK(0); return; }
+  print_result(&r);
+  const hq_manoeuvre_check *tk = find_check(&r, "time -30 to +30 deg"), *g = find_check(&r, "flight path in 0-5 deg");
+  CHECK(tk && g);
+  if (tk) CHECK(tk->met && tk->value > 0.5 && tk->value < 7);
+  if (g) CHECK(g->met);
+  int ea = hq_model_effector(c->ac->model, "aileron");
+  CHECK(fabs(r.max_deflection[ea]) > 1 * DEG && r.max_rate[ea] > 0);
+  printf("  aileron: largest %.2f deg, fastest %.1f deg/s; bank at the end %.3f deg\n", r.max_deflection[ea] / DEG,
+         r.max_rate[ea] / DEG, last(h, "phi") / DEG);
+  hq_sim_history_free(h);
+}
+
+/* A flight-path loop with ten times the default gain makes the F-16's phugoid diverge: the run
+ * stops, its end is a failed check (the flight path leaves its band before, and fails first), and
+ * the history up to the stop is kept. */
+static void test_diverging(const hq_manoeuvre_setup *c)
+{
+  hq_manoeuvre_settings s = *c->set;
+  s.kp_path *= 10;
+  s.kd_path *= 10;
+  hq_manoeuvre_setup c2 = *c;
+  c2.set = &s;
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("bank-to-bank"), &c2, &r, &h, &d) == HQ_OK);
+  print_result(&r);
+  CHECK(!r.met && r.run.stop != HQ_SIM_COMPLETED && strstr(r.run.reason, "stopped at t ="));
+  const hq_manoeuvre_check *rc = find_check(&r, "run completed");
+  CHECK(rc && !rc->met && fabs(rc->time - r.run.t) < 1e-9);
+  CHECK(r.first_failed >= 0 && r.check[r.first_failed].time <= r.run.t);
+  CHECK(h && h->n > 10 && fabs(last(h, "time") - r.run.t) < 1e-9);
+  hq_sim_history_free(h);
+}
+
+static void test_bad_settings(const hq_manoeuvre_setup *c)
+{
+  hq_manoeuvre_settings s = *c->set;
+  snprintf(s.yaw, sizeof s.yaw, "drag_rudder");
+  hq_manoeuvre_setup c2 = *c;
+  c2.set = &s;
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("bank-to-bank"), &c2, &r, &h, &d) == HQ_EUSAGE);
+  CHECK(strstr(d.message, "no pilot input 'drag_rudder'") != NULL && h == NULL);
+  CHECK(hq_manoeuvre_fly(NULL, c, &r, &h, &d) == HQ_EUSAGE);
+  s = *c->set;
+  snprintf(s.pitch, sizeof s.pitch, "stabilator");
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("trim-margin"), &c2, &r, &h, &d) == HQ_EUSAGE);
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  test_index();
+  hq_model *m = load("models/f16/f16.yaml");
+  if (!m) CHECK_DONE();
+  hq_diag d;
+  hq_aircraft ac;
+  CHECK(hq_aircraft_init(&ac, m, &d) == HQ_OK);
+  hq_trim_target t;
+  hq_trim_target_init(&t);
+  t.vt = 502 * FT;
+  t.tol = 1e-12;
+  hq_trim_result r0;
+  if (trim_solve_target(&ac, &t, &r0) == HQ_OK) {
+    hq_manoeuvre_settings s = f16_settings();
+    hq_manoeuvre_setup c = {&ac, r0.x, r0.u, &s};
+    test_trim_margin(&c, &r0);
+    test_steady_heading_sideslip(&c);
+    test_bank_to_bank(&c);
+    test_diverging(&c);
+    test_bad_settings(&c);
+  }
+  hq_model_free(m);
+  CHECK_DONE();
+}
