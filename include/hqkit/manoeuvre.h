@@ -17,6 +17,7 @@
 #ifndef HQKIT_MANOEUVRE_H
 #define HQKIT_MANOEUVRE_H
 
+#include "hqkit/core/json.h"
 #include "hqkit/sim.h"
 
 #ifdef __cplusplus
@@ -80,15 +81,19 @@ int hq_pilot_loop_sign(const hq_pilot *p, int k);
 /* Seconds of the history during which loop k's input sat at its range (from the pilot input's
  * "<input>_input" column); 0 when it never did. */
 double hq_pilot_saturation(const hq_pilot *p, int k, const hq_sim_history *h);
+/* The time loop k's input first sat at its range, or NAN. */
+double hq_pilot_saturation_start(const hq_pilot *p, int k, const hq_sim_history *h);
 
 /* ---- the sizing manoeuvres (spec/method.md section 6) ---------------------------------------
  *
  * A manoeuvre is flown from a trim (x0, u0) of an aircraft: its type plans the run (the pilot's
  * loops, input schedules, events, duration) and checks the history against its requirement;
  * the runner flies it and adds what every manoeuvre reports: the largest deflection and rate of
- * every surface, whether every surface stayed inside its stops (the method's "inside the
- * deflection limits"), the time each loop's input sat at its range. A manoeuvre without a run
- * (the trim margin) is checked from the trim alone. */
+ * every surface and its closest approach to its stops, the time each loop's input sat at its
+ * range. The actuators never pass their stops, so "met inside the deflection limits" is the
+ * requirement met with them: a surface on its stop fails nothing by itself (a roll at full
+ * aileron in time is met; a sideslip the rudder cannot hold fails its own check). A manoeuvre
+ * without a run (the trim margin) is checked from the trim alone. */
 
 #define HQ_MANOEUVRE_MAX_CHECKS 8
 
@@ -144,7 +149,9 @@ typedef struct {
   hq_manoeuvre_check check[HQ_MANOEUVRE_MAX_CHECKS];
   double max_deflection[HQ_AC_MAX_EFFECTORS]; /* rad: the deflection of largest magnitude (signed) */
   double max_rate[HQ_AC_MAX_EFFECTORS];       /* rad/s: the largest deflection rate's magnitude */
+  double stop_margin[HQ_AC_MAX_EFFECTORS];    /* rad: the closest approach to either stop (0: on it) */
   double saturated[HQ_PILOT_MAX_LOOPS];       /* s each loop's input sat at its range */
+  double saturated_from[HQ_PILOT_MAX_LOOPS];  /* s: when it first did, or NAN */
   int nloops;
   char loop_input[HQ_PILOT_MAX_LOOPS][HQ_NAME_MAX];
   hq_sim_result run;          /* how the run ended (stop and reason); zero without a run */
@@ -173,6 +180,12 @@ const hq_manoeuvre_type *hq_manoeuvre_find(const char *name);
  * the aircraft cannot fly (an input it does not have), HQ_ENOMEM. */
 hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup *c, hq_manoeuvre_result *r,
                            hq_sim_history **hist, hq_diag *d);
+
+/* The result as a JSON object (keys: manoeuvre, requirement, source, sizes, met, first_failed
+ * {check, time} or null, checks [{name, met, value, limit, margin, time}], surfaces [{name,
+ * max_deflection, max_rate, stop_margin, limits}], loops [{input, saturated, saturated_from}],
+ * run {stop, reason, time, evaluations}); angles in deg, NaN as null. */
+void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircraft *ac, hq_json *j);
 
 /* For the types' checks: append a check (value and limit SI; met when margin >= 0). */
 void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,

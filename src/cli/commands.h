@@ -12,4 +12,5 @@ int hq_cmd_modes(int argc, char **argv);
 int hq_cmd_run(int argc, char **argv);
 int hq_cmd_regress(int argc, char **argv);
 int hq_cmd_sim(int argc, char **argv);
+int hq_cmd_manoeuvre(int argc, char **argv);
 #endif

@@ -19,6 +19,7 @@ static const struct {
   {"linearize", hq_cmd_linearize, "trim, then the linear model A, B, C, D with error estimates"},
   {"modes", hq_cmd_modes, "trim, linearize, name the modes and grade them (MIL-F-8785C Levels)"},
   {"sim", hq_cmd_sim, "trim, then simulate the nonlinear model with inputs and events; time history as CSV"},
+  {"manoeuvre", hq_cmd_manoeuvre, "trim, then fly a sizing manoeuvre with the offline pilot; its verdict"},
   {"run", hq_cmd_run, "run a study (analysis file) and write its HQ-Level table"},
   {"regress", hq_cmd_regress, "compare two study results: eigenvalue and Level regressions"},
   {"level", hq_cmd_level, "handling-quality Level of one criterion from given numbers"},
@@ -34,7 +35,8 @@ static void usage(FILE *f)
     fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
   fprintf(f, "\nexit codes: 0 success, 1 usage error, 2 malformed input file (file:line:column given),\n"
              "  3 numerical failure (condition and residuals given), 4 file read/write error,\n"
-             "  5 regression found, 6 table range left under the 'error' policy, 7 out of memory, 8 internal error.\n"
+             "  5 regression found, 6 table range left under the 'error' policy, 7 out of memory, 8 internal error,\n"
+             "  9 a manoeuvre's requirement not met.\n"
              "Quantities on the command line carry units: 502ft/s, 0ft, 5deg, 250kt.\n");
 }
 

@@ -70,34 +70,27 @@ double hq_manoeuvre_cas(const double *x)
   return cas;
 }
 
-/* Largest deflection and rate of every surface, and whether each stayed inside its stops. */
-static void surface_checks(const hq_aircraft *ac, const hq_sim_history *h, hq_manoeuvre_result *r)
+/* Largest deflection and rate of every surface, and its closest approach to its stops. A surface
+ * on a stop is not a failure by itself: a roll at full aileron within its time is met inside the
+ * limits; a steady manoeuvre a stop cannot hold fails its own checks. */
+static void surface_extremes(const hq_aircraft *ac, const hq_sim_history *h, hq_manoeuvre_result *r)
 {
   const hq_model *m = ac->model;
-  int ct = hq_sim_history_column(h, "time");
-  const double *t = hq_sim_history_col(h, ct);
-  double worst = INFINITY, worst_t = 0, worst_v = 0, worst_lim = 0, first_contact = NAN;
+  const double *t = hq_manoeuvre_column(h, "time");
   for (int k = 0; k < m->neffectors; k++) {
     const hq_effector *e = &m->effectors[k];
-    int c = hq_sim_history_column(h, e->name);
-    if (c < 0) continue;
-    const double *v = hq_sim_history_col(h, c);
-    double big = 0, rate = 0;
+    const double *v = hq_manoeuvre_column(h, e->name);
+    if (!v) continue;
+    double big = 0, rate = 0, room = INFINITY;
     for (size_t i = 0; i < h->n; i++) {
       if (fabs(v[i]) > fabs(big)) big = v[i];
       if (i > 0 && t[i] > t[i - 1]) rate = fmax(rate, fabs(v[i] - v[i - 1]) / (t[i] - t[i - 1]));
-      /* inside the stops: the smaller distance to either, over the run */
-      double room = fmin(e->max - v[i], v[i] - e->min);
-      if (room < worst) worst = room, worst_t = t[i], worst_v = v[i], worst_lim = v[i] >= 0 ? e->max : e->min;
-      if (!(room > 0) && (isnan(first_contact) || t[i] < first_contact)) first_contact = t[i];
+      room = fmin(room, fmin(e->max - v[i], v[i] - e->min));
     }
     r->max_deflection[k] = big;
     r->max_rate[k] = rate;
+    r->stop_margin[k] = room;
   }
-  /* a surface on its stop is outside the limits the manoeuvre must be met in */
-  if (m->neffectors)
-    hq_manoeuvre_add_check(r, "inside the stops", "deg", worst_v, worst_lim, worst > 0 ? worst : -1e-12,
-                           isnan(first_contact) ? worst_t : first_contact);
 }
 
 static void conclude(hq_manoeuvre_result *r)
@@ -151,11 +144,12 @@ hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup 
   r->nloops = plan.pilot.nloops;
   for (int k = 0; k < plan.pilot.nloops; k++) {
     r->saturated[k] = hq_pilot_saturation(pilot, k, h);
+    r->saturated_from[k] = hq_pilot_saturation_start(pilot, k, h);
     snprintf(r->loop_input[k], sizeof r->loop_input[k], "%s", plan.pilot.loop[k].input);
   }
   if (r->run.stop != HQ_SIM_COMPLETED) /* the run's end is the first failure; the history up to it stays */
     hq_manoeuvre_add_check(r, "run completed", "s", r->run.t, plan.t_end, r->run.t - plan.t_end, r->run.t);
-  surface_checks(c->ac, h, r);
+  surface_extremes(c->ac, h, r);
   T->check(c, &plan, h, r);
   conclude(r);
   s = HQ_OK;

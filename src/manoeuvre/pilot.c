@@ -216,17 +216,37 @@ hq_status hq_pilot_attach(const hq_pilot *p, hq_sim *s, hq_diag *d)
   return hq_sim_set_controller(s, &pilot_type, p, p->nstates, d);
 }
 
-double hq_pilot_saturation(const hq_pilot *p, int k, const hq_sim_history *h)
+/* The samples of loop k's input column, and the range it is held in. */
+static const double *input_column(const hq_pilot *p, int k, const hq_sim_history *h, const double **t)
 {
-  if (k < 0 || k >= p->set.nloops || !h || h->n < 2) return 0;
+  if (k < 0 || k >= p->set.nloops || !h || h->n < 2) return NULL;
   char name[HQ_NAME_MAX + 8];
   snprintf(name, sizeof name, "%s_input", p->set.loop[k].input);
   int c = hq_sim_history_column(h, name), ct = hq_sim_history_column(h, "time");
-  if (c < 0 || ct < 0) return 0;
-  const double *v = hq_sim_history_col(h, c), *t = hq_sim_history_col(h, ct);
-  /* the input's range is that of the model's pilot input; the history's model is the pilot's */
-  double lo = p->range[k][0], hi = p->range[k][1], tol = 1e-12 * fmax(1, hi - lo), sat = 0;
-  for (size_t i = 1; i < h->n; i++)
-    if (v[i] <= lo + tol || v[i] >= hi - tol) sat += t[i] - t[i - 1];
+  if (c < 0 || ct < 0) return NULL;
+  *t = hq_sim_history_col(h, ct);
+  return hq_sim_history_col(h, c);
+}
+
+static int at_range(const hq_pilot *p, int k, double v)
+{
+  double lo = p->range[k][0], hi = p->range[k][1], tol = 1e-12 * fmax(1, hi - lo);
+  return v <= lo + tol || v >= hi - tol;
+}
+
+double hq_pilot_saturation_start(const hq_pilot *p, int k, const hq_sim_history *h)
+{
+  const double *t, *v = input_column(p, k, h, &t);
+  for (size_t i = 0; v && i < h->n; i++)
+    if (at_range(p, k, v[i])) return t[i];
+  return NAN;
+}
+
+double hq_pilot_saturation(const hq_pilot *p, int k, const hq_sim_history *h)
+{
+  const double *t, *v = input_column(p, k, h, &t);
+  double sat = 0;
+  for (size_t i = 1; v && i < h->n; i++)
+    if (at_range(p, k, v[i])) sat += t[i] - t[i - 1];
   return sat;
 }

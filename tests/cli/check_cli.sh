@@ -14,7 +14,7 @@ F16=models/f16/f16.yaml
 expect 1 "usage" -- "$hq"
 expect 1 "unknown command" -- "$hq" nope
 expect 0 "commands:" -- "$hq" --help
-for c in check eval trim linearize modes sim run regress level vlm logdec; do expect 0 "usage: hqkit $c" -- "$hq" $c --help; done
+for c in check eval trim linearize modes sim manoeuvre run regress level vlm logdec; do expect 0 "usage: hqkit $c" -- "$hq" $c --help; done
 expect 1 "class and --category" -- "$hq" modes $F16 --tas 502ft/s
 expect 1 "expected a speed" -- "$hq" modes $F16 --tas 502 --class IV --category B
 expect 1 "give the speed once" -- "$hq" linearize $F16
@@ -38,6 +38,15 @@ expect 2 "regress_bad.json:1:28: error: point without an 'id'" -- "$hq" regress 
 expect 3 "" -- "$hq" sim $F16 --tas 502ft/s --input elevator:step,amplitude=-10deg --duration 60s --output "$tmp/dive.csv"
 tail -n 1 "$tmp/dive.csv" | grep -q "^# stopped" && pass=$((pass+1)) || { fail=$((fail+1)); echo "FAIL: dive.csv has no stop line"; }
 expect 1 "" -- "$hq" sim $F16 --tas 502ft/s --input elevator:wobble,amplitude=1deg
+# hqkit manoeuvre: the list, met (0), not met (9), the history, bad settings (1)
+expect 0 "bank-to-bank" -- "$hq" manoeuvre --list
+expect 0 "bank-to-bank: MET" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s
+expect 9 "first failed: bank held" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s --output "$tmp/shs.csv"
+head -n 2 "$tmp/shs.csv" | grep -q "^time \[s\],VT \[ft/s\]" && pass=$((pass+1)) || { fail=$((fail+1)); echo "FAIL: shs.csv has no header"; }
+expect 0 '"met": true' -- "$hq" manoeuvre $F16 trim-margin --tas 502ft/s --json
+expect 1 "no manoeuvre 'loop'" -- "$hq" manoeuvre $F16 loop --tas 502ft/s
+expect 1 "no pilot input 'drag_rudder'" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --yaw drag_rudder
+expect 1 "kd-bank" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kd-bank 17
 expect 0 "" -- "$hq" sim $F16 --tas 502ft/s --cg 0.30 --input rudder:doublet,amplitude=5deg,width=1s,start=2s --duration 30s --output "$tmp/dr.csv"
 expect 0 "damping ratio zeta" -- "$hq" logdec "$tmp/dr.csv" --signal beta --from 5s
 expect 1 "" -- "$hq" logdec "$tmp/dr.csv" --signal nosuch

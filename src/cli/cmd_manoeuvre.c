@@ -1,0 +1,201 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* hqkit manoeuvre MODEL NAME [condition]: trim, fly one sizing manoeuvre with the offline pilot,
+ * print its verdict; hqkit manoeuvre --list. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "hqkit/core/atomic_file.h"
+#include "hqkit/manoeuvre.h"
+
+#define DEG (180.0 / M_PI)
+#define HQ_EXIT_NOT_MET 9
+
+static const char *help =
+  "usage: hqkit manoeuvre MODEL.yaml NAME SPEED [condition] [options]\n"
+  "       hqkit manoeuvre --list\n\n"
+  "Trim the aircraft at the condition, fly the sizing manoeuvre NAME from that trim with the\n"
+  "offline pilot (bank and sideslip loops with the method's gains; flight path and speed held\n"
+  "where the manoeuvre says), and print its verdict: every check with its value, limit and\n"
+  "margin, the check that failed first and when, the largest deflection and rate of every surface.\n\n"
+  HQ_CLI_CONDITION_HELP
+  "pilot:\n"
+  "  --roll NAME --yaw NAME --pitch NAME --thrust NAME   pilot inputs per axis (aileron, rudder,\n"
+  "                      elevator, throttle)\n"
+  "  --kp-bank G --kd-bank G --kp-sideslip G --kd-sideslip G   loop gains, input angle per angle of\n"
+  "                      error (5000deg/rad, the method's) and per its rate (1000deg*s/rad)\n"
+  "  --settle TIME       duration of the steady manoeuvres (default 60s)\n"
+  "  --dt TIME           integration step (default 0.01s)\n"
+  "output:\n"
+  "  --output FILE.csv   the time history (the columns and units of hqkit sim)\n"
+  "  --units ft|si       its units (default ft)\n"
+  "  --json              the verdict as JSON (keys in --help of the library: manoeuvre, met,\n"
+  "                      first_failed, checks, surfaces, loops, run)\n"
+  "aircraft:\n" HQ_CLI_AIRCRAFT_HELP
+  "\nexit codes: 0 met, 9 not met, 1 usage, 2 malformed model, 3 not trimmable, 4 file error,\n"
+  "7 out of memory.\n";
+
+typedef struct {
+  const char *path, *name, *output;
+  int json, list;
+  hq_sim_units units;
+  hq_manoeuvre_settings set;
+  hq_cli_point_opts po;
+} manoeuvre_args;
+
+static int list(void)
+{
+  for (int i = 0; i < hq_manoeuvre_count(); i++) {
+    const hq_manoeuvre_type *T = hq_manoeuvre_at(i);
+    printf("%-24s %s\n%-24s sizes: %s; source: %s\n", T->name, T->requirement, "", T->sizes, T->source);
+  }
+  return 0;
+}
+
+/* 0, -1 after printing help or the list, or an exit code after a usage message. */
+static int parse(int argc, char **argv, manoeuvre_args *c)
+{
+  memset(c, 0, sizeof *c);
+  hq_manoeuvre_settings_default(&c->set);
+  hq_cli_point_opts_init(&c->po);
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (hq_cli_is_help(a)) { fputs(help, stdout); return -1; }
+    if (strcmp(a, "--list") == 0) { c->list = 1; continue; }
+    int r = hq_cli_point_opt("manoeuvre", argc, argv, &i, &c->po);
+    if (r < 0) return HQ_EUSAGE;
+    if (r) continue;
+    struct { const char *opt; hq_dim dim; double *dst; } q[] = {
+      {"--kp-bank", HQ_DIM_NONE, &c->set.gains.kp_bank}, {"--kd-bank", HQ_DIM_TIME, &c->set.gains.kd_bank},
+      {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip},
+      {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip},
+      {"--settle", HQ_DIM_TIME, &c->set.settle}, {"--dt", HQ_DIM_TIME, &c->set.dt},
+    };
+    int done = 0;
+    for (size_t k = 0; k < sizeof q / sizeof q[0] && !done; k++)
+      if (strcmp(a, q[k].opt) == 0) {
+        if (hq_cli_quantity("manoeuvre", a, v, q[k].dim, q[k].dst)) return HQ_EUSAGE;
+        i++;
+        done = 1;
+      }
+    if (done) continue;
+    struct { const char *opt; char *dst; } names[] = {
+      {"--roll", c->set.roll}, {"--yaw", c->set.yaw}, {"--pitch", c->set.pitch}, {"--thrust", c->set.thrust}};
+    for (size_t k = 0; k < sizeof names / sizeof names[0] && !done; k++)
+      if (strcmp(a, names[k].opt) == 0) {
+        if (!v || strlen(v) >= HQ_NAME_MAX) return hq_cli_usage_error("manoeuvre", "%s needs an input name", a);
+        snprintf(names[k].dst, HQ_NAME_MAX, "%s", v);
+        i++;
+        done = 1;
+      }
+    if (done) continue;
+    if (strcmp(a, "--json") == 0) { c->json = 1; continue; }
+    if (strcmp(a, "--output") == 0) {
+      if (!v) return hq_cli_usage_error("manoeuvre", "--output needs a file name");
+      c->output = v;
+      i++;
+      continue;
+    }
+    if (strcmp(a, "--units") == 0) {
+      if (v && strcmp(v, "ft") == 0) c->units = HQ_SIM_UNITS_FT;
+      else if (v && strcmp(v, "si") == 0) c->units = HQ_SIM_UNITS_SI;
+      else return hq_cli_usage_error("manoeuvre", "--units takes ft or si");
+      i++;
+      continue;
+    }
+    if (a[0] == '-') return hq_cli_usage_error("manoeuvre", "unknown option '%s'", a);
+    if (!c->path) c->path = a;
+    else if (!c->name) c->name = a;
+    else return hq_cli_usage_error("manoeuvre", "one model and one manoeuvre at a time ('%s')", a);
+  }
+  if (c->list) return list() ? HQ_EINTERNAL : -1;
+  if (!c->path || !c->name) return hq_cli_usage_error("manoeuvre", "a model file and a manoeuvre name are needed "
+                                                      "(hqkit manoeuvre --list names them)");
+  if (!hq_manoeuvre_find(c->name))
+    return hq_cli_usage_error("manoeuvre", "no manoeuvre '%s' (hqkit manoeuvre --list names them)", c->name);
+  if (!(c->set.settle > 0) || !(c->set.dt > 0))
+    return hq_cli_usage_error("manoeuvre", "--settle and --dt must be positive");
+  return 0;
+}
+
+static void print_text(const hq_manoeuvre_result *r, const hq_aircraft *ac)
+{
+  const hq_model *m = ac->model;
+  printf("%s: %s\n  requirement: %s\n  source: %s\n", r->type->name, r->met ? "MET" : "NOT MET", r->type->requirement,
+         r->type->source);
+  if (r->first_failed >= 0)
+    printf("  first failed: %s at t = %.3f s\n", r->check[r->first_failed].name, r->check[r->first_failed].time);
+  if (r->run.stop != HQ_SIM_COMPLETED) printf("  the run %s\n", r->run.reason);
+  printf("  %-24s %12s %12s %12s  %s\n", "check", "value", "limit", "margin", "");
+  for (int i = 0; i < r->nchecks; i++) {
+    const hq_manoeuvre_check *c = &r->check[i];
+    double k = strcmp(c->unit, "deg") == 0 ? DEG : 1;
+    printf("  %-24s %12.4f %12.4f %12.4f  %s%s\n", c->name, c->value * k, c->limit * k, c->margin * k, c->unit,
+           c->met ? "" : "  not met");
+  }
+  printf("  %-24s %12s %12s %12s\n", "surface", "max (deg)", "rate (deg/s)", "to stop (deg)");
+  for (int e = 0; e < m->neffectors; e++)
+    printf("  %-24s %12.4f %12.3f %12.4f\n", m->effectors[e].name, r->max_deflection[e] * DEG, r->max_rate[e] * DEG,
+           r->stop_margin[e] * DEG);
+  for (int k = 0; k < r->nloops; k++)
+    if (r->saturated[k] > 0)
+      printf("  the %s loop sat at its input's range for %.2f s from t = %.2f s\n", r->loop_input[k], r->saturated[k],
+             r->saturated_from[k]);
+}
+
+static int write_history(const manoeuvre_args *c, const hq_sim_history *h, const hq_manoeuvre_result *r)
+{
+  hq_diag d;
+  hq_atomic_file a;
+  if (hq_atomic_open(&a, c->output, &d)) return hq_cli_fail(&d);
+  fprintf(a.f, "# hqkit manoeuvre %s: %s\n", r->type->name, r->met ? "met" : "not met");
+  if (hq_sim_history_write_csv(h, a.f, c->units, &d)) {
+    hq_atomic_abort(&a);
+    return hq_cli_fail(&d);
+  }
+  fprintf(a.f, "# %s\n", r->run.stop == HQ_SIM_COMPLETED ? "completed" : r->run.reason);
+  return hq_atomic_commit(&a, &d) ? hq_cli_fail(&d) : 0;
+}
+
+int hq_cmd_manoeuvre(int argc, char **argv)
+{
+  static manoeuvre_args c;
+  int rc = parse(argc, argv, &c);
+  if (rc) return rc < 0 ? 0 : rc;
+  hq_diag d;
+  hq_model *m = hq_model_load(c.path, &d);
+  if (!m) return hq_cli_fail(&d);
+  hq_aircraft ac;
+  hq_trim_target t;
+  hq_trim_problem *tp = NULL;
+  hq_sim_history *h = NULL;
+  static hq_trim_result tr;
+  static hq_manoeuvre_result r;
+  if ((rc = hq_cli_point_setup("manoeuvre", &c.po, m, &ac, &t))) goto done;
+  if (!(tp = hq_trim_alloc(&ac, &t, &d)) || hq_trim_solve(tp, NULL, &tr, &d)) {
+    rc = hq_cli_fail(&d);
+    goto done;
+  }
+  hq_manoeuvre_setup setup = {&ac, tr.x, tr.u, &c.set};
+  if (hq_manoeuvre_fly(hq_manoeuvre_find(c.name), &setup, &r, &h, &d)) {
+    rc = d.status == HQ_EUSAGE ? hq_cli_usage_error("manoeuvre", "%s", d.message) : hq_cli_fail(&d);
+    goto done;
+  }
+  if (c.output && h && (rc = write_history(&c, h, &r))) goto done;
+  if (c.json) {
+    hq_json j;
+    hq_json_init(&j, stdout);
+    hq_manoeuvre_result_write_json(&r, &ac, &j);
+    hq_json_finish(&j);
+  } else {
+    print_text(&r, &ac);
+  }
+  rc = r.met ? 0 : HQ_EXIT_NOT_MET;
+done:
+  hq_sim_history_free(h);
+  hq_trim_free(tp);
+  hq_model_free(m);
+  return rc;
+}
