@@ -60,9 +60,9 @@ extern const hq_pilot_gains hq_pilot_method_gains;
 /* No loop: direct law on every axis. */
 void hq_pilot_settings_init(hq_pilot_settings *s);
 /* Add a loop holding `holds` at `reference` with input `input`: the method's gains for bank
- * and sideslip, for flight path 1 rad/rad and 0.5 rad/(rad/s), for airspeed 0.02 per m/s and
- * 0.05 per m/s^2 (engineering defaults found on the F-16, not the method's), tau_d 0.05 s. HQ_EUSAGE when there are
- * HQ_PILOT_MAX_LOOPS already or the name is too long. */
+ * and sideslip, for flight path 1 rad/rad and 0.5 rad/(rad/s), for airspeed 0.1 per m/s and
+ * 0.2 per m/s^2 (engineering defaults found on the F-16, not the method's), tau_d 0.05 s.
+ * HQ_EUSAGE when there are HQ_PILOT_MAX_LOOPS already or the name is too long. */
 hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const char *input, double reference,
                             hq_diag *d);
 

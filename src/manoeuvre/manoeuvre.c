@@ -14,6 +14,7 @@
 
 static const hq_manoeuvre_type *const library[] = {
   &hq_manoeuvre_trim_margin, &hq_manoeuvre_steady_heading_sideslip, &hq_manoeuvre_bank_to_bank,
+  &hq_manoeuvre_coordinated_turn,
 };
 #define NLIB ((int)(sizeof library / sizeof library[0]))
 

@@ -8,6 +8,7 @@
 extern const hq_manoeuvre_type hq_manoeuvre_trim_margin;
 extern const hq_manoeuvre_type hq_manoeuvre_steady_heading_sideslip;
 extern const hq_manoeuvre_type hq_manoeuvre_bank_to_bank;
+extern const hq_manoeuvre_type hq_manoeuvre_coordinated_turn;
 
 /* The loops of a steady run: the flight path and the airspeed held at the trim's, with the
  * settings' pitch and thrust inputs and gains (what makes a run settle at a static trim). */

@@ -30,7 +30,7 @@ static const char *const variable_names[HQ_PILOT_NVARIABLES] = {"bank angle", "s
  * path, throttle per m/s): chosen on the F-16 at its nominal trim (models/f16), where 2 and 1 for
  * the flight path already diverge with the phugoid; other aircraft give their own */
 static const struct { double kp, kd; } extra_gains[HQ_PILOT_NVARIABLES] = {
-  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5}, [HQ_PILOT_AIRSPEED] = {0.02, 0.05}};
+  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5}, [HQ_PILOT_AIRSPEED] = {0.1, 0.2}};
 
 void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
 

@@ -55,7 +55,7 @@ static void print_result(const hq_manoeuvre_result *r)
 
 static void test_index(void)
 {
-  CHECK(hq_manoeuvre_count() >= 3);
+  CHECK(hq_manoeuvre_count() >= 4);
   for (int i = 0; i < hq_manoeuvre_count(); i++) {
     const hq_manoeuvre_type *T = hq_manoeuvre_at(i);
     CHECK(T && T->name && T->requirement && T->source && T->sizes && T->plan && T->check);
@@ -144,6 +144,22 @@ static void test_bank_to_bank(const hq_manoeuvre_setup *c)
   hq_sim_history_free(h);
 }
 
+/* The coordinated turn: every band held over the 10 s, the pilot's rudder keeping beta near 0. */
+static void test_coordinated_turn(const hq_manoeuvre_setup *c)
+{
+  hq_manoeuvre_result r;
+  hq_diag d;
+  hq_sim_history *h = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("coordinated-turn"), c, &r, &h, &d) == HQ_OK);
+  if (!h) { CHECK(0); return; }
+  print_result(&r);
+  CHECK(r.met && r.nchecks == 4);
+  const hq_manoeuvre_check *b = find_check(&r, "bank in 40-45 deg");
+  if (b) CHECK_ABS(b->value, 42.5 * DEG, 0.5 * DEG);   /* the pilot's bank reference */
+  CHECK(r.run.stop == HQ_SIM_COMPLETED && fabs(last(h, "time") - 16) < 1e-9);
+  hq_sim_history_free(h);
+}
+
 /* A flight-path loop with ten times the default gain makes the F-16's phugoid diverge: the run
  * stops, its end is a failed check (the flight path leaves its band before, and fails first), and
  * the history up to the stop is kept. */
@@ -204,6 +220,7 @@ int main(void)
     test_trim_margin(&c, &r0);
     test_steady_heading_sideslip(&c);
     test_bank_to_bank(&c);
+    test_coordinated_turn(&c);
     test_diverging(&c);
     test_bad_settings(&c);
   }
