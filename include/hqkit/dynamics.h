@@ -46,6 +46,8 @@ typedef struct {
   double config[HQ_AC_MAX_CONFIG];        /* SI */
   unsigned engine_failed;                 /* bit i: engine i gives no thrust */
   const hq_control_law *law;              /* pilot inputs -> effector commands; NULL: the model's mixing */
+  int nscaled;                            /* effectors whose effectiveness is not 1 */
+  double effectiveness[HQ_AC_MAX_EFFECTORS]; /* factor on each effector's aerodynamic increment (1) */
   int nx, nu;                             /* state and input vector sizes */
   int engine_state[HQ_AC_MAX_ENGINES];    /* index in x, or -1 */
   int effector_state[HQ_AC_MAX_EFFECTORS];/* index of the deflection in x (rate at +1 for 2nd order), or -1 */
@@ -61,6 +63,14 @@ hq_status hq_aircraft_set_cg_mac(hq_aircraft *ac, double fraction, hq_diag *d);
 hq_status hq_aircraft_set_config(hq_aircraft *ac, const char *name, double value, hq_diag *d);
 /* engine index (0-based); failed = 1 removes its thrust */
 hq_status hq_aircraft_set_engine_failed(hq_aircraft *ac, int engine, int failed, hq_diag *d);
+/* Scale the aerodynamic increment of effector k by factor (>= 0, finite; 1: as the data give it):
+ * the coefficients become c(without k) + factor (c - c(without k)), c(without k) being the
+ * model's at k's deflection 0, so every term the effector's deflection moves is scaled, table
+ * interactions included (the minimum-authority search's knob). With several effectors scaled
+ * the increments are taken one at a time from the same full evaluation. HQ_EUSAGE for a bad
+ * index or factor. */
+hq_status hq_aircraft_set_effectiveness(hq_aircraft *ac, int effector, double factor, hq_diag *d);
+
 /* The control law between the pilot inputs and the effectors (NULL: the model's mixing). The
  * aircraft keeps the pointer: the law must outlive every copy of the aircraft. */
 void hq_aircraft_set_control_law(hq_aircraft *ac, const hq_control_law *law);

@@ -53,6 +53,7 @@ hq_status hq_aircraft_init(hq_aircraft *ac, const hq_model *m, hq_diag *d)
   }
   ac->nx = nx;
   ac->nu = m->ninputs;
+  for (int k = 0; k < HQ_AC_MAX_EFFECTORS; k++) ac->effectiveness[k] = 1.0;
   return use_mass_case(ac, 0, d);
 }
 
@@ -172,4 +173,18 @@ hq_status hq_aircraft_aero_eval(const hq_aircraft *ac, const hq_air *air, const 
 double hq_aircraft_engine_thrust(const hq_aircraft *ac, int e, double state, const hq_air *air, unsigned *range)
 {
   return ac->engine_failed & (1u << e) ? 0.0 : hq_engine_thrust(ac->model, e, state, air, range);
+}
+
+hq_status hq_aircraft_set_effectiveness(hq_aircraft *ac, int effector, double factor, hq_diag *d)
+{
+  if (effector < 0 || effector >= ac->model->neffectors)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "effectiveness: no effector %d (the model has %d)", effector,
+                       ac->model->neffectors);
+  if (!(factor >= 0) || !isfinite(factor))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "effectiveness of %s: the factor must be finite and not negative, got %g",
+                       ac->model->effectors[effector].name, factor);
+  ac->effectiveness[effector] = factor;
+  ac->nscaled = 0;
+  for (int k = 0; k < ac->model->neffectors; k++) ac->nscaled += ac->effectiveness[k] != 1.0;
+  return HQ_OK;
 }

@@ -62,6 +62,34 @@ static int apparent_mass_accelerations(const hq_aircraft *ac, double rho, const 
   return hq_dense_cholesky_solve(&G[0][0], 6, 6, acc);
 }
 
+/* The aerodynamic increments of the scaled effectors (hq_aircraft_set_effectiveness): one more
+ * evaluation per scaled effector, with its deflection at 0. */
+static hq_status scale_effectiveness(const hq_aircraft *ac, hq_outputs *y)
+{
+  const hq_model *m = ac->model;
+  hq_aero_result full = y->aero, without;
+  double defl[HQ_AC_MAX_EFFECTORS];
+  for (int k = 0; k < m->neffectors; k++) defl[k] = y->deflection[k];
+  for (int e = 0; e < m->neffectors; e++) {
+    double f = ac->effectiveness[e];
+    if (f == 1.0) continue;
+    defl[e] = 0.0;
+    hq_status s = hq_aero_eval(m, ac->dataset, ac->mass.cg, ac->config, &y->air, defl, &without);
+    defl[e] = y->deflection[e];
+    y->range_flags |= without.range_flags;
+    if (s) return s;
+    for (int i = 0; i < 6; i++) {
+      y->aero.coeff[i] += (f - 1.0) * (full.coeff[i] - without.coeff[i]);
+      y->aero.coeff_ref[i] += (f - 1.0) * (full.coeff_ref[i] - without.coeff_ref[i]);
+    }
+    for (int i = 0; i < 3; i++) {
+      y->aero.force[i] += (f - 1.0) * (full.force[i] - without.force[i]);
+      y->aero.moment[i] += (f - 1.0) * (full.moment[i] - without.moment[i]);
+    }
+  }
+  return HQ_OK;
+}
+
 hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double *u, double *xdot, hq_outputs *yout)
 {
   const hq_model *m = ac->model;
@@ -79,6 +107,7 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   y->range_flags = y->aero.range_flags;
   y->range_table = y->aero.range_table;
   if (s) return s;
+  if (ac->nscaled && (s = scale_effectiveness(ac, y))) return s;
 
   /* engines: thrust, moment about the CG, angular momentum */
   double F[3], M[3], h[3] = {0, 0, 0};
