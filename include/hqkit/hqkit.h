@@ -14,6 +14,7 @@
 #include "hqkit/signal.h"
 #include "hqkit/sim.h"
 #include "hqkit/manoeuvre.h"
+#include "hqkit/authority.h"
 #include "hqkit/plot.h"
 #include "hqkit/vlm.h"
 #include "hqkit/study.h"

@@ -38,6 +38,7 @@ typedef struct {
   double kd;                  /* input per unit rate of the measurement: rad per rad/s */
   double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
+  int sign;                   /* +1 or -1: the loop's sign as given; 0: found from the model at alloc */
   double heading_gain;        /* bank loops: rad of bank per rad of heading error from the start's
                                  heading (a steady heading); 0: none */
   hq_sim_input change;        /* a change of the reference (step, ramp, ..., or a table whose
@@ -69,8 +70,9 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
 typedef struct hq_pilot hq_pilot;
 
 /* Resolve the loops on aircraft ac (an input it does not have, a repeated input or variable,
- * gains or filter not finite or negative: HQ_EUSAGE) and find each loop's sign at the operating
- * point (x0, u0) (an input with no effect there: HQ_EUSAGE). */
+ * gains or filter not finite or negative, a sign other than -1, 0, 1: HQ_EUSAGE) and find the
+ * sign of each loop that has none at the operating point (x0, u0) (an input with no effect
+ * there: HQ_EUSAGE). */
 hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, const double *x0, const double *u0,
                          hq_diag *d);
 void hq_pilot_free(hq_pilot *p);
@@ -104,6 +106,9 @@ typedef struct {
   double kp_path, kd_path;    /* flight-path loop (pitch input), rad/rad and rad/(rad/s) */
   double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
   double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */
+  int sign[HQ_PILOT_NVARIABLES]; /* each loop's sign as given (0: found from the model; the authority
+                                 search gives the nominal aircraft's to tries where a control is weak
+                                 or absent) */
   double dt;                  /* s, the integration step (RK4) */
   double settle;              /* s, the duration of a steady manoeuvre */
 } hq_manoeuvre_settings;
@@ -154,6 +159,8 @@ typedef struct {
   double saturated_from[HQ_PILOT_MAX_LOOPS];  /* s: when it first did, or NAN */
   int nloops;
   char loop_input[HQ_PILOT_MAX_LOOPS][HQ_NAME_MAX];
+  hq_pilot_variable loop_holds[HQ_PILOT_MAX_LOOPS];
+  int loop_sign[HQ_PILOT_MAX_LOOPS];
   hq_sim_result run;          /* how the run ended (stop and reason); zero without a run */
 } hq_manoeuvre_result;
 

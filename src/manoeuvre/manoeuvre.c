@@ -146,6 +146,8 @@ hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup 
   for (int k = 0; k < plan.pilot.nloops; k++) {
     r->saturated[k] = hq_pilot_saturation(pilot, k, h);
     r->saturated_from[k] = hq_pilot_saturation_start(pilot, k, h);
+    r->loop_holds[k] = plan.pilot.loop[k].holds;
+    r->loop_sign[k] = hq_pilot_loop_sign(pilot, k);
     snprintf(r->loop_input[k], sizeof r->loop_input[k], "%s", plan.pilot.loop[k].input);
   }
   if (r->run.stop != HQ_SIM_COMPLETED) /* the run's end is the first failure; the history up to it stays */
@@ -171,6 +173,7 @@ hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v
   hq_status st = hq_pilot_add_loop(p, v, input, reference, d);
   if (st) return st;
   hq_pilot_loop *l = &p->loop[p->nloops - 1];
+  l->sign = (unsigned)v < HQ_PILOT_NVARIABLES ? s->sign[v] : 0;
   switch (v) {
   case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank; break;
   case HQ_PILOT_SIDESLIP: l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip; break;

@@ -123,8 +123,20 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
                     j + 1, k + 1);
         goto fail;
       }
-    /* the sign: a central difference of one degree (or 1 % of the input's range) about u0 */
     const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
+    p->range[k][0] = in->min;
+    p->range[k][1] = in->max;
+    p->state[k] = l->holds != HQ_PILOT_BANK ? p->nstates++ : -1;
+    p->heading_state[k] = l->heading_gain > 0 ? p->nstates++ : -1;
+    if (l->sign) {
+      if (l->sign != 1 && l->sign != -1) {
+        hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the sign must be -1, 1 or 0 (found), got %d", k + 1, l->sign);
+        goto fail;
+      }
+      p->sign[k] = l->sign;
+      continue;
+    }
+    /* the sign: a central difference of one degree (or 1 % of the input's range) about u0 */
     double h = fmin(1 * DEG, 0.01 * (in->max - in->min)), u[HQ_AC_MAX_INPUTS], ap, am;
     memcpy(u, u0, (size_t)ac->nu * sizeof *u);
     u[p->input[k]] = u0[p->input[k]] + h;
@@ -137,10 +149,6 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
       goto fail;
     }
     p->sign[k] = ap > am ? 1 : -1;
-    p->range[k][0] = in->min;
-    p->range[k][1] = in->max;
-    p->state[k] = l->holds != HQ_PILOT_BANK ? p->nstates++ : -1;
-    p->heading_state[k] = l->heading_gain > 0 ? p->nstates++ : -1;
   }
   return p;
 fail:

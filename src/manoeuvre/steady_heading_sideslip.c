@@ -5,8 +5,10 @@
  * heading with the ailerons, and, so that the run settles at the steady condition the static
  * sideslip trim gives (what a pilot flying it does; the method itself keeps pitch on direct law),
  * the flight path and the speed of the trim with the elevator and the throttle. Checks at the
- * end of the settling time: the bank within 2 deg, and the sideslip reached within 10 % (the
- * proportional loop's offset). */
+ * end of the settling time: the bank within 2 deg, the sideslip reached within 10 % (the
+ * proportional loop's offset), and the heading steady (its mean rate over the last 10 s below
+ * 0.05 deg/s: a rudder that cannot hold the sideslip lets the aircraft turn, where yaw damping
+ * would make up the moment). */
 #include <math.h>
 
 #include "manoeuvre_types.h"
@@ -15,6 +17,8 @@
 #define KT (1852.0 / 3600.0)
 
 static const double crosswind = 30 * KT, bank_limit = 2 * DEG, sideslip_tolerance = 0.10;
+/* a steady heading: the heading's mean rate over the last 10 s below 0.05 deg/s */
+static const double heading_window = 10.0, heading_rate_limit = 0.05 * DEG;
 
 static hq_status plan(const hq_manoeuvre_setup *c, hq_manoeuvre_plan *p, hq_diag *d)
 {
@@ -47,11 +51,16 @@ static void check(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const
   hq_manoeuvre_add_check(r, "bank held", "deg", ph, bank_limit, bank_limit - fabs(ph), te);
   double tol = sideslip_tolerance * fabs(want);
   hq_manoeuvre_add_check(r, "sideslip reached", "deg", b, want, tol - fabs(b - want), te);
+  const double *psi = hq_manoeuvre_column(h, "psi");
+  size_t i0 = n - 1;
+  while (i0 > 0 && t[i0] > te - heading_window) i0--;
+  double rate = t[n - 1] > t[i0] ? (psi[n - 1] - psi[i0]) / (t[n - 1] - t[i0]) : 0;
+  hq_manoeuvre_add_check(r, "heading steady", "deg", rate, heading_rate_limit, heading_rate_limit - fabs(rate), te);
 }
 
 const hq_manoeuvre_type hq_manoeuvre_steady_heading_sideslip = {
   "steady-heading-sideslip",
-  "hold the heading at beta = asin(30 kt / V_CAS) with the bank within +-2 deg by the ailerons",
+  "hold the heading (steady: 0.05 deg/s) at beta = asin(30 kt / V_CAS) (within 10 %) with the bank within +-2 deg by the ailerons",
   "EASA CS-25.177; spec/method.md section 6 (Asaro et al. 2025)",
   "rudder, aileron",
   plan,
