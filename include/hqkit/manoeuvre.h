@@ -111,6 +111,7 @@ typedef struct {
                                  or absent) */
   double dt;                  /* s, the integration step (RK4) */
   double settle;              /* s, the duration of a steady manoeuvre */
+  int failed_engine;          /* 0-based: the engine that fails in the one-engine-inoperative cases */
 } hq_manoeuvre_settings;
 
 /* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop

@@ -13,8 +13,8 @@
 #define DEG (M_PI / 180.0)
 
 static const hq_manoeuvre_type *const library[] = {
-  &hq_manoeuvre_trim_margin, &hq_manoeuvre_steady_heading_sideslip, &hq_manoeuvre_bank_to_bank,
-  &hq_manoeuvre_coordinated_turn,
+  &hq_manoeuvre_trim_margin, &hq_manoeuvre_steady_heading_sideslip, &hq_manoeuvre_one_engine_inoperative,
+  &hq_manoeuvre_one_engine_inoperative_crosswind, &hq_manoeuvre_bank_to_bank, &hq_manoeuvre_coordinated_turn,
 };
 #define NLIB ((int)(sizeof library / sizeof library[0]))
 

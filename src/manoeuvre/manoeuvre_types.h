@@ -9,6 +9,16 @@ extern const hq_manoeuvre_type hq_manoeuvre_trim_margin;
 extern const hq_manoeuvre_type hq_manoeuvre_steady_heading_sideslip;
 extern const hq_manoeuvre_type hq_manoeuvre_bank_to_bank;
 extern const hq_manoeuvre_type hq_manoeuvre_coordinated_turn;
+extern const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative;
+extern const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative_crosswind;
+
+/* The steady-heading family (steady_heading.c): the crosswind's sideslip asin(30 kt / V_CAS);
+ * the plan (sideslip beta held within tol_rel |beta| + tol_abs, the start's heading, path and
+ * speed; the settings' engine failing at 1 s when engine_fails); the checks. */
+hq_status hq_manoeuvre_crosswind_sideslip(const hq_manoeuvre_setup *c, double *beta, hq_diag *d);
+hq_status hq_manoeuvre_steady_heading_plan(const hq_manoeuvre_setup *c, double beta, double tol_rel, double tol_abs,
+                                           int engine_fails, hq_manoeuvre_plan *p, hq_diag *d);
+void hq_manoeuvre_steady_heading_check(const hq_manoeuvre_plan *p, const hq_sim_history *h, hq_manoeuvre_result *r);
 
 /* The loops of a steady run: the flight path and the airspeed held at the trim's, with the
  * settings' pitch and thrust inputs and gains (what makes a run settle at a static trim). */

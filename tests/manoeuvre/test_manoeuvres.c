@@ -9,6 +9,7 @@
 
 #include "check.h"
 #include "hqkit/manoeuvre.h"
+#include "hqkit/trim.h"
 #include "load_model.h"
 #include "trim_target.h"
 
@@ -95,7 +96,7 @@ static void test_steady_heading_sideslip(const hq_manoeuvre_setup *c)
   if (!h) { CHECK(0); return; }
   print_result(&r);
   /* the commanded sideslip: asin(30 kt / V_CAS), V_CAS = TAS at sea level */
-  const hq_manoeuvre_check *b = find_check(&r, "sideslip reached"), *ph = find_check(&r, "bank held");
+  const hq_manoeuvre_check *b = find_check(&r, "sideslip held"), *ph = find_check(&r, "bank held");
   CHECK(b && ph);
   if (b) CHECK_REL(b->limit, asin(30 * KT / (502 * FT)), 1e-9, 0);
   if (b) CHECK(b->met);
@@ -200,6 +201,60 @@ static void test_bad_settings(const hq_manoeuvre_setup *c)
   CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("trim-margin"), &c2, &r, &h, &d) == HQ_EUSAGE);
 }
 
+/* Two routes on the Flying-V (models/flying-v, M 0.3 at sea level, MTOW at the forward CG): one
+ * engine fails and the pilot holds the sideslip at zero and the heading; the settled deflections
+ * equal the static steady-heading trim's with that engine out at the state the run settled at.
+ * The method's gains. */
+static void test_one_engine_inoperative_flying_v(void)
+{
+  hq_model *m = load("models/flying-v/flying-v.yaml");
+  if (!m) return;
+  hq_diag d;
+  hq_aircraft ac;
+  CHECK(hq_aircraft_init(&ac, m, &d) == HQ_OK && hq_aircraft_set_mass_case(&ac, "MTOW_forw0", &d) == HQ_OK);
+  hq_condition cond;
+  hq_condition_init(&cond);
+  cond.speed_kind = HQ_AIRSPEED_MACH;
+  cond.speed = 0.3;
+  hq_trim_target t;
+  CHECK(hq_condition_target(m, &cond, &t, &d) == HQ_OK);
+  hq_trim_result r0;
+  if (trim_solve_target(&ac, &t, &r0) != HQ_OK) { CHECK(0); hq_model_free(m); return; }
+  hq_manoeuvre_settings s;
+  hq_manoeuvre_settings_default(&s);
+  s.settle = 120;
+  hq_manoeuvre_setup c = {&ac, r0.x, r0.u, &s};
+  hq_manoeuvre_result r;
+  hq_sim_history *h = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("one-engine-inoperative"), &c, &r, &h, &d) == HQ_OK);
+  if (!h) { CHECK(0); hq_model_free(m); return; }
+  print_result(&r);
+  CHECK(r.met);
+  hq_aircraft out = ac;
+  CHECK(hq_aircraft_set_engine_failed(&out, 0, 1, &d) == HQ_OK);
+  hq_trim_target ts;
+  hq_trim_target_init(&ts);
+  ts.kind = HQ_TRIM_SIDESLIP;
+  ts.vt = r.run.x[HQ_X_VT];
+  ts.beta = r.run.x[HQ_X_BETA];
+  ts.gamma = hq_manoeuvre_gamma(r.run.x);
+  ts.altitude = r.run.x[HQ_X_ALT];
+  ts.tol = 1e-12;
+  hq_trim_result rs;
+  if (trim_solve_target(&out, &ts, &rs) == HQ_OK) {
+    for (int e = 0; e < m->neffectors; e++) {
+      printf("  %-14s settled %9.5f deg, static trim %9.5f deg\n", m->effectors[e].name, last(h, m->effectors[e].name) / DEG,
+             rs.out.deflection[e] / DEG);
+      CHECK_ABS(last(h, m->effectors[e].name), rs.out.deflection[e], 0.1 * DEG);   /* the tolerance */
+    }
+  } else {
+    CHECK(0);
+  }
+  /* an aircraft with one engine has no such manoeuvre */
+  hq_sim_history_free(h);
+  hq_model_free(m);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -224,6 +279,15 @@ int main(void)
     test_diverging(&c);
     test_bad_settings(&c);
   }
+  /* the F-16 has one engine: the one-engine-inoperative cases do not apply, and say so */
+  if (m) {
+    hq_manoeuvre_settings s = f16_settings();
+    hq_manoeuvre_setup c = {&ac, r0.x, r0.u, &s};
+    hq_manoeuvre_result r;
+    CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("one-engine-inoperative"), &c, &r, NULL, &d) == HQ_EUSAGE);
+    CHECK(strstr(d.message, "it needs two or more") != NULL);
+  }
   hq_model_free(m);
+  test_one_engine_inoperative_flying_v();
   CHECK_DONE();
 }
