@@ -38,10 +38,12 @@ typedef struct {
   double k;                   /* FOUND: the smallest factor met; NOT_NEEDED: 0; NOT_MET: NAN */
   double k_fail;              /* the largest factor tried below k that did not meet it (NAN: none) */
   double derivative[3];       /* Cl, Cm, Cn per rad of the control at the trim at k (body axes about
-                                 the CG): k times the data's, by central difference */
+                                 the CG): k times the data's, by central difference; for a pilot
+                                 input, per rad of the input (its effectors moved by their gains) */
   double deflection;          /* rad: the control's largest deflection (signed) in the run at k */
   int neffectors;             /* the effectors the control names */
   int effector[HQ_AC_MAX_EFFECTORS];
+  double gain[HQ_AC_MAX_EFFECTORS];   /* each one's deflection per unit of the control */
   int tries;                  /* manoeuvres flown */
   char reason[300];           /* NOT_MET: the last try's failing check or why it could not be flown */
   hq_manoeuvre_result at_k;   /* the run at k (FOUND, NOT_NEEDED) or at k_max (NOT_MET) */

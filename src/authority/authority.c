@@ -30,6 +30,7 @@ static hq_status resolve_control(const hq_aircraft *ac, const char *control, hq_
   r->neffectors = 0;
   int e = control ? hq_model_effector(m, control) : -1;
   if (e >= 0) {
+    r->gain[r->neffectors] = 1;
     r->effector[r->neffectors++] = e;
     return HQ_OK;
   }
@@ -38,7 +39,7 @@ static hq_status resolve_control(const hq_aircraft *ac, const char *control, hq_
     double G[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS];
     hq_control_gains(ac, G);
     for (int k = 0; k < m->neffectors; k++)
-      if (G[k][in] != 0) r->effector[r->neffectors++] = k;
+      if (G[k][in] != 0) r->gain[r->neffectors] = G[k][in], r->effector[r->neffectors++] = k;
     if (r->neffectors) return HQ_OK;
   }
   return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "authority: model '%s' has no effector or surface input '%s'", m->name,
@@ -89,7 +90,7 @@ static hq_status try_factor(search *s, double k, int *met, char *why, size_t n, 
 }
 
 /* The control's moment derivatives at the try's trim: k times the data's (central difference of
- * one degree on each of its effectors together). */
+ * one degree of the control: its effectors moved by their gains from the input). */
 static void derivatives(const search *s, double k, double out[3])
 {
   const hq_aircraft *ac = s->ac;
@@ -104,7 +105,7 @@ static void derivatives(const search *s, double k, double out[3])
   const double h = M_PI / 180.0;
   for (int sgn = 0; sgn < 2; sgn++) {
     for (int e = 0; e < ac->model->neffectors; e++) defl[e] = s->trim.out.deflection[e];
-    for (int i = 0; i < s->r->neffectors; i++) defl[s->r->effector[i]] += sgn ? h : -h;
+    for (int i = 0; i < s->r->neffectors; i++) defl[s->r->effector[i]] += (sgn ? h : -h) * s->r->gain[i];
     if (hq_aircraft_aero_eval(ac, &air, defl, sgn ? &up : &down)) return;
   }
   for (int i = 0; i < 3; i++) out[i] = k * (up.coeff[HQ_CL_ROLL + i] - down.coeff[HQ_CL_ROLL + i]) / (2 * h);

@@ -3,11 +3,13 @@
  * print its verdict; hqkit manoeuvre --list. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "commands.h"
 #include "hqkit/core/atomic_file.h"
+#include "hqkit/authority.h"
 #include "hqkit/manoeuvre.h"
 
 #define DEG (180.0 / M_PI)
@@ -26,7 +28,16 @@ static const char *help =
   "                      elevator, throttle)\n"
   "  --kp-bank G --kd-bank G --kp-sideslip G --kd-sideslip G   loop gains, input angle per angle of\n"
   "                      error (5000deg/rad, the method's) and per its rate (1000deg*s/rad)\n"
+  "  --heading-gain G    bank per heading error in the steady-heading runs (default 2deg/deg; 0: wings\n"
+  "                      held at the trim's bank)\n"
   "  --settle TIME       duration of the steady manoeuvres (default 60s)\n"
+  "  --engine N          the engine (1-based) that fails in the one-engine-inoperative cases (1)\n"
+  "authority:\n"
+  "  --authority CONTROL the smallest factor on CONTROL's effectiveness (an effector, or a surface\n"
+  "                      input: the effectors it drives) with which the manoeuvre is still met, each\n"
+  "                      try trimmed anew: the factor, the control's Cl, Cm, Cn per deg at that trim,\n"
+  "                      the deflection used; or 'not needed' / 'not met at any factor' and why\n"
+  "  --k-max K           the largest factor tried (default 8)\n"
   "  --dt TIME           integration step (default 0.01s)\n"
   "output:\n"
   "  --output FILE.csv   the time history (the columns and units of hqkit sim)\n"
@@ -34,11 +45,12 @@ static const char *help =
   "  --json              the verdict as JSON (keys in --help of the library: manoeuvre, met,\n"
   "                      first_failed, checks, surfaces, loops, run)\n"
   "aircraft:\n" HQ_CLI_AIRCRAFT_HELP
-  "\nexit codes: 0 met, 9 not met, 1 usage, 2 malformed model, 3 not trimmable, 4 file error,\n"
-  "7 out of memory.\n";
+  "\nexit codes: 0 met (with --authority: found or not needed), 9 not met (not met at any factor),\n"
+  "1 usage, 2 malformed model, 3 not trimmable, 4 file error, 7 out of memory.\n";
 
 typedef struct {
-  const char *path, *name, *output;
+  const char *path, *name, *output, *authority;
+  hq_authority_options ao;
   int json, list;
   hq_sim_units units;
   hq_manoeuvre_settings set;
@@ -59,6 +71,7 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
 {
   memset(c, 0, sizeof *c);
   hq_manoeuvre_settings_default(&c->set);
+  hq_authority_options_default(&c->ao);
   hq_cli_point_opts_init(&c->po);
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -72,6 +85,7 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
       {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip},
       {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip},
       {"--settle", HQ_DIM_TIME, &c->set.settle}, {"--dt", HQ_DIM_TIME, &c->set.dt},
+      {"--k-max", HQ_DIM_NONE, &c->ao.k_max}, {"--heading-gain", HQ_DIM_NONE, &c->set.heading_gain},
     };
     int done = 0;
     for (size_t k = 0; k < sizeof q / sizeof q[0] && !done; k++)
@@ -92,6 +106,21 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
       }
     if (done) continue;
     if (strcmp(a, "--json") == 0) { c->json = 1; continue; }
+    if (strcmp(a, "--authority") == 0) {
+      if (!v) return hq_cli_usage_error("manoeuvre", "--authority needs a control name");
+      c->authority = v;
+      i++;
+      continue;
+    }
+    if (strcmp(a, "--engine") == 0) {
+      char *end;
+      long e = v ? strtol(v, &end, 10) : 0;
+      if (!v || *end || e < 1 || e > HQ_AC_MAX_ENGINES)
+        return hq_cli_usage_error("manoeuvre", "--engine takes an engine number from 1");
+      c->set.failed_engine = (int)e - 1;
+      i++;
+      continue;
+    }
     if (strcmp(a, "--output") == 0) {
       if (!v) return hq_cli_usage_error("manoeuvre", "--output needs a file name");
       c->output = v;
@@ -117,6 +146,7 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
     return hq_cli_usage_error("manoeuvre", "no manoeuvre '%s' (hqkit manoeuvre --list names them)", c->name);
   if (!(c->set.settle > 0) || !(c->set.dt > 0))
     return hq_cli_usage_error("manoeuvre", "--settle and --dt must be positive");
+  if (!(c->set.heading_gain >= 0)) return hq_cli_usage_error("manoeuvre", "--heading-gain must not be negative");
   return 0;
 }
 
@@ -159,6 +189,53 @@ static int write_history(const manoeuvre_args *c, const hq_sim_history *h, const
   return hq_atomic_commit(&a, &d) ? hq_cli_fail(&d) : 0;
 }
 
+static void print_authority(const hq_authority_result *a, const char *control, const hq_manoeuvre_type *T)
+{
+  printf("%s, authority of %s: %s", T->name, control, hq_authority_verdict_name(a->verdict));
+  if (a->verdict == HQ_AUTHORITY_FOUND)
+    printf(" at factor %.4f of the data's (not met at %.4f)\n  derivatives at that trim: Cl %.6f, Cm %.6f, Cn %.6f "
+           "per deg; deflection used %.3f deg\n", a->k, a->k_fail, a->derivative[0] / DEG, a->derivative[1] / DEG,
+           a->derivative[2] / DEG, a->deflection * DEG);
+  else if (a->verdict == HQ_AUTHORITY_NOT_MET)
+    printf(" at any factor up to %.4g: %s\n", a->k_fail, a->reason);
+  else
+    printf(": met with its effectiveness at 0\n");
+  printf("  %d manoeuvres flown\n", a->tries);
+}
+
+static int run_authority(const manoeuvre_args *c, const hq_aircraft *ac, const hq_trim_target *t)
+{
+  static hq_authority_result a;
+  hq_diag d;
+  const hq_manoeuvre_type *T = hq_manoeuvre_find(c->name);
+  if (hq_authority_search(T, ac, t, &c->set, c->authority, &c->ao, &a, &d))
+    return d.status == HQ_EUSAGE ? hq_cli_usage_error("manoeuvre", "%s", d.message) : hq_cli_fail(&d);
+  if (c->json) {
+    hq_json j;
+    hq_json_init(&j, stdout);
+    hq_json_begin_object(&j);
+    hq_json_key(&j, "manoeuvre"); hq_json_string(&j, T->name);
+    hq_json_key(&j, "control"); hq_json_string(&j, c->authority);
+    hq_json_key(&j, "verdict"); hq_json_string(&j, hq_authority_verdict_name(a.verdict));
+    hq_json_key(&j, "factor"); hq_json_number(&j, a.k);
+    hq_json_key(&j, "factor_not_met"); hq_json_number(&j, a.k_fail);
+    hq_json_key(&j, "derivatives");
+    hq_json_begin_object_inline(&j);
+    static const char *const names[3] = {"Cl", "Cm", "Cn"};
+    for (int i = 0; i < 3; i++) { hq_json_key(&j, names[i]); hq_json_quantity(&j, a.derivative[i] / DEG, "1/deg"); }
+    hq_json_end_object(&j);
+    hq_json_key(&j, "deflection"); hq_json_quantity(&j, a.deflection * DEG, "deg");
+    hq_json_key(&j, "tries"); hq_json_int(&j, a.tries);
+    hq_json_key(&j, "reason"); hq_json_string(&j, a.reason);
+    hq_json_key(&j, "run"); hq_manoeuvre_result_write_json(&a.at_k, ac, &j);
+    hq_json_end_object(&j);
+    hq_json_finish(&j);
+  } else {
+    print_authority(&a, c->authority, T);
+  }
+  return a.verdict == HQ_AUTHORITY_NOT_MET ? HQ_EXIT_NOT_MET : 0;
+}
+
 int hq_cmd_manoeuvre(int argc, char **argv)
 {
   static manoeuvre_args c;
@@ -174,6 +251,10 @@ int hq_cmd_manoeuvre(int argc, char **argv)
   static hq_trim_result tr;
   static hq_manoeuvre_result r;
   if ((rc = hq_cli_point_setup("manoeuvre", &c.po, m, &ac, &t))) goto done;
+  if (c.authority) {
+    rc = run_authority(&c, &ac, &t);
+    goto done;
+  }
   if (!(tp = hq_trim_alloc(&ac, &t, &d)) || hq_trim_solve(tp, NULL, &tr, &d)) {
     rc = hq_cli_fail(&d);
     goto done;

@@ -47,6 +47,9 @@ expect 0 '"met": true' -- "$hq" manoeuvre $F16 trim-margin --tas 502ft/s --json
 expect 1 "no manoeuvre 'loop'" -- "$hq" manoeuvre $F16 loop --tas 502ft/s
 expect 1 "no pilot input 'drag_rudder'" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --yaw drag_rudder
 expect 1 "kd-bank" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kd-bank 17
+expect 0 "authority of rudder: found at factor 0.42" -- "$hq" manoeuvre tests/authority/data/yaw.yaml steady-heading-sideslip --tas 100m/s --kp-sideslip 40 --kd-sideslip 10s --heading-gain 0 --authority rudder
+expect 9 "not met at any factor" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s --authority rudder
+expect 1 "no effector or surface input 'canard'" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --authority canard
 expect 0 "" -- "$hq" sim $F16 --tas 502ft/s --cg 0.30 --input rudder:doublet,amplitude=5deg,width=1s,start=2s --duration 30s --output "$tmp/dr.csv"
 expect 0 "damping ratio zeta" -- "$hq" logdec "$tmp/dr.csv" --signal beta --from 5s
 expect 1 "" -- "$hq" logdec "$tmp/dr.csv" --signal nosuch
