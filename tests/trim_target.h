@@ -20,4 +20,14 @@ static hq_status trim_solve_target(const hq_aircraft *ac, const hq_trim_target *
   return s;
 }
 
+/* Straight level flight at vt and sea level, trimmed to 1e-12. */
+static inline hq_status trim_level(const hq_aircraft *ac, double vt, hq_trim_result *r)
+{
+  hq_trim_target t;
+  hq_trim_target_init(&t);
+  t.vt = vt;
+  t.tol = 1e-12;
+  return trim_solve_target(ac, &t, r);
+}
+
 #endif

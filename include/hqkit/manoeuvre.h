@@ -58,6 +58,9 @@ typedef struct {
 } hq_pilot_gains;
 extern const hq_pilot_gains hq_pilot_method_gains;
 
+/* The gains hq_pilot_add_loop gives a loop holding v. */
+void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd);
+
 /* No loop: direct law on every axis. */
 void hq_pilot_settings_init(hq_pilot_settings *s);
 /* Add a loop holding `holds` at `reference` with input `input`: the method's gains for bank

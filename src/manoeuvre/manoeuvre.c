@@ -36,12 +36,8 @@ void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s)
   snprintf(s->pitch, sizeof s->pitch, "elevator");
   snprintf(s->thrust, sizeof s->thrust, "throttle");
   s->gains = hq_pilot_method_gains;
-  hq_pilot_settings tmp;
-  hq_pilot_settings_init(&tmp);
-  hq_pilot_add_loop(&tmp, HQ_PILOT_FLIGHT_PATH, "x", 0, NULL);
-  hq_pilot_add_loop(&tmp, HQ_PILOT_AIRSPEED, "x", 0, NULL);
-  s->kp_path = tmp.loop[0].kp, s->kd_path = tmp.loop[0].kd;
-  s->kp_speed = tmp.loop[1].kp, s->kd_speed = tmp.loop[1].kd;
+  hq_pilot_default_gains(HQ_PILOT_FLIGHT_PATH, &s->kp_path, &s->kd_path);
+  hq_pilot_default_gains(HQ_PILOT_AIRSPEED, &s->kp_speed, &s->kd_speed);
   s->heading_gain = 2.0;
   s->dt = 0.01;
   s->settle = 60.0;

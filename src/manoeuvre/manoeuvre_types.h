@@ -28,7 +28,8 @@ hq_status hq_manoeuvre_hold_path_and_speed(const hq_manoeuvre_setup *c, double g
 hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v, double reference,
                                 hq_pilot_settings *p, hq_diag *d);
 
-/* Index of a history column (the runner's histories always have the state and effector ones). */
+/* The samples of a history column, or NULL (the runner's histories always have the state and
+ * effector ones). */
 const double *hq_manoeuvre_column(const hq_sim_history *h, const char *name);
 
 #endif

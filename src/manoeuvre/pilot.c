@@ -34,6 +34,14 @@ static const struct { double kp, kd; } extra_gains[HQ_PILOT_NVARIABLES] = {
 
 void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
 
+void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd)
+{
+  if (v == HQ_PILOT_BANK) *kp = hq_pilot_method_gains.kp_bank, *kd = hq_pilot_method_gains.kd_bank;
+  else if (v == HQ_PILOT_SIDESLIP) *kp = hq_pilot_method_gains.kp_sideslip, *kd = hq_pilot_method_gains.kd_sideslip;
+  else if ((unsigned)v < HQ_PILOT_NVARIABLES) *kp = extra_gains[v].kp, *kd = extra_gains[v].kd;
+  else *kp = *kd = 0;
+}
+
 hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const char *input, double reference,
                             hq_diag *d)
 {
@@ -45,9 +53,7 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
   memset(l, 0, sizeof *l);
   l->holds = holds;
   snprintf(l->input, sizeof l->input, "%s", input);
-  if (holds == HQ_PILOT_BANK) l->kp = hq_pilot_method_gains.kp_bank, l->kd = hq_pilot_method_gains.kd_bank;
-  else if (holds == HQ_PILOT_SIDESLIP) l->kp = hq_pilot_method_gains.kp_sideslip, l->kd = hq_pilot_method_gains.kd_sideslip;
-  else if ((unsigned)holds < HQ_PILOT_NVARIABLES) l->kp = extra_gains[holds].kp, l->kd = extra_gains[holds].kd;
+  hq_pilot_default_gains(holds, &l->kp, &l->kd);
   l->tau_d = default_tau_d;
   l->reference = reference;
   l->change.shape = HQ_SIM_STEP;

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The one mapping from a flight condition to a configured aircraft and a trim target. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -33,7 +34,7 @@ hq_status hq_condition_aircraft(const hq_model *m, const hq_condition *c, hq_air
   if (c->dataset[0] && (s = hq_aircraft_set_dataset(ac, c->dataset, d))) return s;
   if (c->mass_case[0] && (s = hq_aircraft_set_mass_case(ac, c->mass_case, d))) return s;
   if (!isnan(c->cg_mac) && (s = hq_aircraft_set_cg_mac(ac, c->cg_mac, d))) return s;
-  for (int e = 0; e < 32; e++)
+  for (int e = 0; e < (int)(sizeof c->engines_failed * CHAR_BIT); e++) /* a bit beyond the engines is an error */
     if ((c->engines_failed >> e & 1u) && (s = hq_aircraft_set_engine_failed(ac, e, 1, d))) return s;
   for (int k = 0; k < c->nconfig; k++)
     if ((s = hq_aircraft_set_config(ac, c->config_name[k], c->config_value[k], d))) return s;

@@ -140,11 +140,10 @@ static hq_status resolve_axis(hq_trim_problem *p, int axis, hq_diag *d)
 /* Bounds of an axis: each input's range, and the stops of the effectors it drives
  * (exact for an effector driven by this input alone through a linear law; mixed effectors are
  * checked at the end). */
-static void axis_bounds(const hq_trim_problem *p, int axis, double *lo, double *hi)
+static void axis_bounds(const hq_trim_problem *p, const double G[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS], int axis,
+                        double *lo, double *hi)
 {
   const hq_model *m = p->ac.model;
-  double G[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS];
-  hq_control_gains(&p->ac, G); /* the control law's, so a law in the slot bounds its own inputs */
   *lo = -INFINITY;
   *hi = INFINITY;
   for (int g = 0; g < p->ngang[axis]; g++) {
@@ -307,6 +306,8 @@ hq_trim_problem *hq_trim_alloc(const hq_aircraft *ac, const hq_trim_target *t, h
     add_unknown(p, HQ_TU_Q, 0, "q", "rad/s", -lim.rate_max, lim.rate_max);
     p->target_row = 2;
   }
+  double G[HQ_AC_MAX_EFFECTORS][HQ_AC_MAX_INPUTS];
+  hq_control_gains(&p->ac, G); /* the control law's, so a law in the slot bounds its own inputs */
   for (int a = 0; a < HQ_TRIM_NAXES; a++) {
     if (!p->ngang[a]) continue;
     char name[HQ_NAME_MAX + 16] = "";
@@ -314,7 +315,7 @@ hq_trim_problem *hq_trim_alloc(const hq_aircraft *ac, const hq_trim_target *t, h
     for (int g = 0; g < p->ngang[a] && len < sizeof name - 2; g++)
       len += (size_t)snprintf(name + len, sizeof name - len, "%s%s", g ? "+" : "", m->inputs[p->gang[a][g]].name);
     double lo, hi;
-    axis_bounds(p, a, &lo, &hi);
+    axis_bounds(p, (const double(*)[HQ_AC_MAX_INPUTS])G, a, &lo, &hi);
     if (!(lo <= hi)) {
       hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "%s trim inputs '%s' have no common range", axis_names[a], name);
       free(p);

@@ -49,14 +49,7 @@ static void scaled_commands(const void *state, const hq_aircraft *ac, const doub
 
 static const hq_control_law_type scaled_type = {"scaled-mixing", scaled_alloc, scaled_free, scaled_commands};
 
-static hq_status trim(const hq_aircraft *ac, hq_trim_result *r)
-{
-  hq_trim_target t;
-  hq_trim_target_init(&t);
-  t.vt = 502 * FT;
-  t.tol = 1e-12;
-  return trim_solve_target(ac, &t, r);
-}
+static hq_status trim(const hq_aircraft *ac, hq_trim_result *r) { return trim_level(ac, 502 * FT, r); }
 
 static hq_statespace *linearize(const hq_aircraft *ac, const hq_trim_result *r)
 {

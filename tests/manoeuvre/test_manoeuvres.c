@@ -264,12 +264,8 @@ int main(void)
   hq_diag d;
   hq_aircraft ac;
   CHECK(hq_aircraft_init(&ac, m, &d) == HQ_OK);
-  hq_trim_target t;
-  hq_trim_target_init(&t);
-  t.vt = 502 * FT;
-  t.tol = 1e-12;
   hq_trim_result r0;
-  if (trim_solve_target(&ac, &t, &r0) == HQ_OK) {
+  if (trim_level(&ac, 502 * FT, &r0) == HQ_OK) {
     hq_manoeuvre_settings s = f16_settings();
     hq_manoeuvre_setup c = {&ac, r0.x, r0.u, &s};
     test_trim_margin(&c, &r0);
