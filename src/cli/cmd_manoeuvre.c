@@ -57,13 +57,12 @@ typedef struct {
   hq_cli_point_opts po;
 } manoeuvre_args;
 
-static int list(void)
+static void list(void)
 {
   for (int i = 0; i < hq_manoeuvre_count(); i++) {
     const hq_manoeuvre_type *T = hq_manoeuvre_at(i);
     printf("%-24s %s\n%-24s sizes: %s; source: %s\n", T->name, T->requirement, "", T->sizes, T->source);
   }
-  return 0;
 }
 
 /* 0, -1 after printing help or the list, or an exit code after a usage message. */
@@ -139,7 +138,10 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
     else if (!c->name) c->name = a;
     else return hq_cli_usage_error("manoeuvre", "one model and one manoeuvre at a time ('%s')", a);
   }
-  if (c->list) return list() ? HQ_EINTERNAL : -1;
+  if (c->list) {
+    list();
+    return -1;
+  }
   if (!c->path || !c->name) return hq_cli_usage_error("manoeuvre", "a model file and a manoeuvre name are needed "
                                                       "(hqkit manoeuvre --list names them)");
   if (!hq_manoeuvre_find(c->name))
