@@ -51,8 +51,10 @@ typedef struct {
 
 /* The search for control `control` (an effector's name, or a pilot input's: the effectors it
  * drives) in manoeuvre T flown with settings set on aircraft ac trimmed at target t.
- * Errors: HQ_EUSAGE (no such control, bad options), HQ_ENOMEM; a try that cannot trim is a
- * result (not met at that factor). */
+ * A manoeuvre flown at a multiple of the stall speed flies every try at that multiple of the
+ * nominal aircraft's (hq_manoeuvre_target): the approach speed is the design's, not the try's.
+ * Errors: HQ_EUSAGE (no such control, bad options), HQ_ENOMEM, the stall-speed search's; a try
+ * that cannot trim is a result (not met at that factor). */
 hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac, const hq_trim_target *t,
                               const hq_manoeuvre_settings *set, const char *control, const hq_authority_options *o,
                               hq_authority_result *r, hq_diag *d);

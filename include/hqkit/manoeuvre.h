@@ -6,7 +6,7 @@
  * (hq_sim_controller_type), so its commands go through the aircraft's control path (mixing or
  * control law), actuator dynamics and position and rate limits like any pilot input.
  *
- * Each loop: u = u_s + sign (kp e - kd y'), e = reference(t) - y, with u_s the scheduled input
+ * Each loop: u = u_s + sign (kp e + ki int e - kd y'), e = reference(t) - y, with u_s the scheduled input
  * (the trim plus any input signal), the rate on the measurement (no kick when the reference
  * steps): the bank angle's rate from the Euler kinematics (exact), the others' from a first-
  * order filter of time constant tau_d, one state of the pilot's per such loop. sign (+1 or -1)
@@ -19,6 +19,7 @@
 
 #include "hqkit/core/json.h"
 #include "hqkit/sim.h"
+#include "hqkit/trim.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -29,13 +30,26 @@ extern "C" {
 /* What a loop holds. Pitch stays on direct law in the method; the flight-path and airspeed
  * loops serve manoeuvres that must settle at a steady condition (to compare with a static
  * trim) or that the requirement states at constant speed. */
-typedef enum { HQ_PILOT_BANK = 0, HQ_PILOT_SIDESLIP, HQ_PILOT_FLIGHT_PATH, HQ_PILOT_AIRSPEED, HQ_PILOT_NVARIABLES } hq_pilot_variable;
+typedef enum {
+  HQ_PILOT_BANK = 0, HQ_PILOT_SIDESLIP, HQ_PILOT_FLIGHT_PATH, HQ_PILOT_AIRSPEED,
+  HQ_PILOT_PITCH_RATE,   /* q, rad/s (the take-off rotation) */
+  HQ_PILOT_LOAD_FACTOR,  /* the normal load factor of the motion, (g cos(theta) cos(phi) + q u - p v) / g: the
+                            body nz = -Z/(m g) whenever w is steady, without the lift's immediate response to
+                            the elevator (which would make a loop on nz itself non-minimum-phase); its error
+                            is taken as the pitch rate that closes it, (reference - n) g / V, so its gains are
+                            a pitch-rate loop's; n differs from the body nz by w'/g, which is small once
+                            the short period has settled */
+  HQ_PILOT_NVARIABLES
+} hq_pilot_variable;
 
 typedef struct {
   hq_pilot_variable holds;    /* the bank angle phi or the sideslip beta */
   char input[HQ_NAME_MAX];    /* the pilot input it moves ("aileron", "rudder") */
   double kp;                  /* input per unit error: rad per rad */
   double kd;                  /* input per unit rate of the measurement: rad per rad/s */
+  double ki;                  /* input per unit integrated error: rad per rad s; 0: none (no steady error
+                                 where the aircraft's own response would leave one; not integrated while
+                                 the input is at its range and the error pushes it further) */
   double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
   int sign;                   /* +1 or -1: the loop's sign as given; 0: found from the model at alloc */
@@ -52,14 +66,16 @@ typedef struct {
 } hq_pilot_settings;
 
 /* The method's gains, with errors in rad and commands in deg (Kp_phi = Kp_beta = Kd_beta =
- * 5000 deg/rad, Kd_phi = 1000 deg/(rad/s)), in SI. */
+ * 5000 deg/rad, Kd_phi = 1000 deg/(rad/s)), in SI. The method flies pitch on direct law; the
+ * pitch-rate and load-factor loops (proportional-integral) stand in for the pilot who pulls to a
+ * load factor or a pitch rate. */
 typedef struct {
   double kp_bank, kd_bank, kp_sideslip, kd_sideslip;
 } hq_pilot_gains;
 extern const hq_pilot_gains hq_pilot_method_gains;
 
-/* The gains hq_pilot_add_loop gives a loop holding v. */
-void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd);
+/* The gains hq_pilot_add_loop gives a loop holding v (ki is 0 but for pitch rate and load factor). */
+void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd, double *ki);
 
 /* No loop: direct law on every axis. */
 void hq_pilot_settings_init(hq_pilot_settings *s);
@@ -108,6 +124,7 @@ typedef struct {
   hq_pilot_gains gains;       /* bank and sideslip loops: the method's by default */
   double kp_path, kd_path;    /* flight-path loop (pitch input), rad/rad and rad/(rad/s) */
   double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
+  double kp_pitch, ki_pitch;  /* pitch-rate and load-factor loops (pitch input), rad/(rad/s) and rad/rad */
   double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */
   int sign[HQ_PILOT_NVARIABLES]; /* each loop's sign as given (0: found from the model; the authority
                                  search gives the nominal aircraft's to tries where a control is weak
@@ -118,7 +135,7 @@ typedef struct {
 } hq_manoeuvre_settings;
 
 /* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop
- * for path and speed; heading gain 2; dt 0.01 s; settle 60 s. */
+ * for path, speed and pitch rate; heading gain 2; dt 0.01 s; settle 60 s. */
 void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s);
 
 typedef struct {
@@ -177,7 +194,18 @@ typedef struct hq_manoeuvre_type {
   /* The type's checks into r (h NULL for a manoeuvre without a run). */
   void (*check)(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
                 hq_manoeuvre_result *r);
+  double stall_speed_factor;  /* > 0: flown at this multiple of the stall speed (the approach's 1.23, the
+                                 rotation's 1.2; hq_manoeuvre_target); 0: at the condition's speed */
 } hq_manoeuvre_type;
+
+/* The trim target manoeuvre T is flown from, given a condition's target t on aircraft ac: t
+ * itself, or, for a manoeuvre flown at a multiple of the stall speed, t at that multiple of the
+ * lowest speed at which ac still trims t (hq_trim_stall_speed from t's speed down, to 0.05 m/s;
+ * spec/method.md section 6: V_stall is the lowest trimmable speed). *v_stall (may be NULL)
+ * receives that speed, NAN when not used. Errors: the condition does not trim (HQ_ENUMERIC,
+ * with the trim's reason), a bad target (HQ_EUSAGE). */
+hq_status hq_manoeuvre_target(const hq_manoeuvre_type *T, const hq_aircraft *ac, const hq_trim_target *t,
+                              hq_trim_target *out, double *v_stall, hq_diag *d);
 
 /* The library: count, i-th, by name (NULL if none). */
 int hq_manoeuvre_count(void);
@@ -201,10 +229,17 @@ void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircr
 /* For the types' checks: append a check (value and limit SI; met when margin >= 0). */
 void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,
                             double margin, double time);
+/* The pull-up family's time of reaching its requirement (the load factor or pitch rate), NAN when
+ * it did not. */
+double hq_manoeuvre_symmetric_reached(const hq_manoeuvre_result *r);
+/* The factor from a check's SI value to its printed unit (1/rad per deg for "deg" and "deg/s"). */
+double hq_manoeuvre_check_scale(const hq_manoeuvre_check *c);
 /* The calibrated airspeed (ISA) of the trim state x (m/s). */
 double hq_manoeuvre_cas(const double *x);
 /* The flight-path angle of a state (rad). */
 double hq_manoeuvre_gamma(const double *x);
+/* The load factor of the motion of a state (HQ_PILOT_LOAD_FACTOR), g the model's gravity. */
+double hq_manoeuvre_load_factor(const double *x, double g);
 
 #ifdef __cplusplus
 }

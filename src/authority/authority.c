@@ -125,9 +125,12 @@ hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac,
                        "%g and %g", o->k_max, o->tol);
   hq_status st = resolve_control(ac, control, r, d);
   if (st) return st;
+  /* a speed from the stall speed is the nominal aircraft's, the same for every try */
+  hq_trim_target at;
+  if ((st = hq_manoeuvre_target(T, ac, t, &at, NULL, d))) return st;
   static const search blank;
   search s = blank;
-  s.T = T, s.ac = ac, s.t = t, s.set = *set, s.r = r;
+  s.T = T, s.ac = ac, s.t = &at, s.set = *set, s.r = r;
   char why[sizeof r->reason] = "";
   int met;
   double lo = NAN, hi = NAN;   /* lo: not met, hi: met */

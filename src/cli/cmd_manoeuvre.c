@@ -163,7 +163,7 @@ static void print_text(const hq_manoeuvre_result *r, const hq_aircraft *ac)
   printf("  %-24s %12s %12s %12s  %s\n", "check", "value", "limit", "margin", "");
   for (int i = 0; i < r->nchecks; i++) {
     const hq_manoeuvre_check *c = &r->check[i];
-    double k = strcmp(c->unit, "deg") == 0 ? DEG : 1;
+    double k = hq_manoeuvre_check_scale(c);
     printf("  %-24s %12.4f %12.4f %12.4f  %s%s\n", c->name, c->value * k, c->limit * k, c->margin * k, c->unit,
            c->met ? "" : "  not met");
   }
@@ -257,12 +257,21 @@ int hq_cmd_manoeuvre(int argc, char **argv)
     rc = run_authority(&c, &ac, &t);
     goto done;
   }
-  if (!(tp = hq_trim_alloc(&ac, &t, &d)) || hq_trim_solve(tp, NULL, &tr, &d)) {
+  const hq_manoeuvre_type *T = hq_manoeuvre_find(c.name);
+  hq_trim_target at;
+  double v_stall;
+  if (hq_manoeuvre_target(T, &ac, &t, &at, &v_stall, &d)) {
+    rc = d.status == HQ_EUSAGE ? hq_cli_usage_error("manoeuvre", "%s", d.message) : hq_cli_fail(&d);
+    goto done;
+  }
+  if (!isnan(v_stall) && !c.json)
+    printf("flown at %.4g x the stall speed %.4f m/s: %.4f m/s TAS\n", T->stall_speed_factor, v_stall, at.vt);
+  if (!(tp = hq_trim_alloc(&ac, &at, &d)) || hq_trim_solve(tp, NULL, &tr, &d)) {
     rc = hq_cli_fail(&d);
     goto done;
   }
   hq_manoeuvre_setup setup = {&ac, tr.x, tr.u, &c.set};
-  if (hq_manoeuvre_fly(hq_manoeuvre_find(c.name), &setup, &r, &h, &d)) {
+  if (hq_manoeuvre_fly(T, &setup, &r, &h, &d)) {
     rc = d.status == HQ_EUSAGE ? hq_cli_usage_error("manoeuvre", "%s", d.message) : hq_cli_fail(&d);
     goto done;
   }

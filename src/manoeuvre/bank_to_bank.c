@@ -65,4 +65,5 @@ const hq_manoeuvre_type hq_manoeuvre_bank_to_bank = {
   "aileron",
   plan,
   check,
+  0,
 };

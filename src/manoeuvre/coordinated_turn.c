@@ -62,4 +62,5 @@ const hq_manoeuvre_type hq_manoeuvre_coordinated_turn = {
   "all",
   plan,
   check,
+  0,
 };

@@ -15,6 +15,8 @@
 static const hq_manoeuvre_type *const library[] = {
   &hq_manoeuvre_trim_margin, &hq_manoeuvre_steady_heading_sideslip, &hq_manoeuvre_one_engine_inoperative,
   &hq_manoeuvre_one_engine_inoperative_crosswind, &hq_manoeuvre_bank_to_bank, &hq_manoeuvre_coordinated_turn,
+  &hq_manoeuvre_pull_up, &hq_manoeuvre_push_over, &hq_manoeuvre_approach_pull_up, &hq_manoeuvre_approach_push_over,
+  &hq_manoeuvre_take_off_rotation,
 };
 #define NLIB ((int)(sizeof library / sizeof library[0]))
 
@@ -36,8 +38,10 @@ void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s)
   snprintf(s->pitch, sizeof s->pitch, "elevator");
   snprintf(s->thrust, sizeof s->thrust, "throttle");
   s->gains = hq_pilot_method_gains;
-  hq_pilot_default_gains(HQ_PILOT_FLIGHT_PATH, &s->kp_path, &s->kd_path);
-  hq_pilot_default_gains(HQ_PILOT_AIRSPEED, &s->kp_speed, &s->kd_speed);
+  double ki, kd;
+  hq_pilot_default_gains(HQ_PILOT_FLIGHT_PATH, &s->kp_path, &s->kd_path, &ki);
+  hq_pilot_default_gains(HQ_PILOT_AIRSPEED, &s->kp_speed, &s->kd_speed, &ki);
+  hq_pilot_default_gains(HQ_PILOT_PITCH_RATE, &s->kp_pitch, &kd, &s->ki_pitch);
   s->heading_gain = 2.0;
   s->dt = 0.01;
   s->settle = 60.0;
@@ -55,6 +59,11 @@ void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char
   c->margin = margin;
   c->time = time;
   c->met = margin >= 0;
+}
+
+double hq_manoeuvre_check_scale(const hq_manoeuvre_check *c)
+{
+  return strcmp(c->unit, "deg") == 0 || strcmp(c->unit, "deg/s") == 0 ? 1 / DEG : 1;
 }
 
 double hq_manoeuvre_cas(const double *x)
@@ -164,8 +173,8 @@ hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v
                                 hq_pilot_settings *p, hq_diag *d)
 {
   const hq_manoeuvre_settings *s = c->set;
-  const char *input = v == HQ_PILOT_BANK ? s->roll : v == HQ_PILOT_SIDESLIP ? s->yaw : v == HQ_PILOT_FLIGHT_PATH ? s->pitch
-                                                                                                                : s->thrust;
+  const char *input = v == HQ_PILOT_BANK ? s->roll : v == HQ_PILOT_SIDESLIP ? s->yaw : v == HQ_PILOT_AIRSPEED ? s->thrust
+                                                                                                             : s->pitch;
   hq_status st = hq_pilot_add_loop(p, v, input, reference, d);
   if (st) return st;
   hq_pilot_loop *l = &p->loop[p->nloops - 1];
@@ -174,7 +183,8 @@ hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v
   case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank; break;
   case HQ_PILOT_SIDESLIP: l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip; break;
   case HQ_PILOT_FLIGHT_PATH: l->kp = s->kp_path, l->kd = s->kd_path; break;
-  default: l->kp = s->kp_speed, l->kd = s->kd_speed; break;
+  case HQ_PILOT_AIRSPEED: l->kp = s->kp_speed, l->kd = s->kd_speed; break;
+  default: l->kp = s->kp_pitch, l->kd = 0, l->ki = s->ki_pitch; break;
   }
   return HQ_OK;
 }

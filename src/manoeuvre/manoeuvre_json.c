@@ -9,9 +9,9 @@
 #define DEG (180.0 / M_PI)
 
 /* a check's value in its printed unit */
-static void check_quantity(hq_json *j, double v, const char *unit)
+static void check_quantity(hq_json *j, const hq_manoeuvre_check *c, double v)
 {
-  hq_json_quantity(j, strcmp(unit, "deg") == 0 ? v * DEG : v, unit);
+  hq_json_quantity(j, v * hq_manoeuvre_check_scale(c), c->unit);
 }
 
 void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircraft *ac, hq_json *j)
@@ -41,9 +41,9 @@ void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircr
     hq_json_begin_object(j);
     hq_json_key(j, "name"); hq_json_string(j, c->name);
     hq_json_key(j, "met"); hq_json_bool(j, c->met);
-    hq_json_key(j, "value"); check_quantity(j, c->value, c->unit);
-    hq_json_key(j, "limit"); check_quantity(j, c->limit, c->unit);
-    hq_json_key(j, "margin"); check_quantity(j, c->margin, c->unit);
+    hq_json_key(j, "value"); check_quantity(j, c, c->value);
+    hq_json_key(j, "limit"); check_quantity(j, c, c->limit);
+    hq_json_key(j, "margin"); check_quantity(j, c, c->margin);
     hq_json_key(j, "time"); hq_json_quantity(j, c->time, "s");
     hq_json_end_object(j);
   }

@@ -11,6 +11,18 @@ extern const hq_manoeuvre_type hq_manoeuvre_bank_to_bank;
 extern const hq_manoeuvre_type hq_manoeuvre_coordinated_turn;
 extern const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative;
 extern const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative_crosswind;
+extern const hq_manoeuvre_type hq_manoeuvre_pull_up;
+extern const hq_manoeuvre_type hq_manoeuvre_push_over;
+extern const hq_manoeuvre_type hq_manoeuvre_approach_pull_up;
+extern const hq_manoeuvre_type hq_manoeuvre_approach_push_over;
+extern const hq_manoeuvre_type hq_manoeuvre_take_off_rotation;
+
+/* The symmetric family (symmetric.c): the pitch input's loop on v (HQ_PILOT_LOAD_FACTOR, g, or
+ * HQ_PILOT_PITCH_RATE, rad/s) from the trim's value to target over ramp s from t = 1 s, held for
+ * hold s, the speed held with the throttle; the check: the value reaches target. */
+hq_status hq_manoeuvre_symmetric_plan(const hq_manoeuvre_setup *c, hq_pilot_variable v, double target, double ramp,
+                                      double hold, hq_manoeuvre_plan *p, hq_diag *d);
+void hq_manoeuvre_symmetric_check(const hq_manoeuvre_plan *p, const hq_sim_history *h, hq_manoeuvre_result *r);
 
 /* The steady-heading family (steady_heading.c): the crosswind's sideslip asin(30 kt / V_CAS);
  * the plan (sideslip beta held within tol_rel |beta| + tol_abs, the start's heading, path and

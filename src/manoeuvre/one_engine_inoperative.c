@@ -32,4 +32,5 @@ const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative = {
   "rudder, aileron",
   plan,
   check,
+  0,
 };

@@ -33,4 +33,5 @@ const hq_manoeuvre_type hq_manoeuvre_one_engine_inoperative_crosswind = {
   "rudder, aileron",
   plan,
   check,
+  0,
 };

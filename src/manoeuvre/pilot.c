@@ -14,31 +14,43 @@
 /* spec/method.md section 5: errors in rad, commands in deg */
 const hq_pilot_gains hq_pilot_method_gains = {5000 * DEG, 1000 * DEG, 5000 * DEG, 5000 * DEG};
 static const double default_tau_d = 0.05; /* s: a tenth of the Dutch roll's period at its fastest */
+/* pitch-rate loops, pitch acceleration per unit error: 1/s per rad/s and 1/s^2 per rad (the input
+ * moved by the acceleration over the input's effect at the operating point, so one setting
+ * serves aircraft of any size): chosen on the F-16 and the Flying-V at their nominal trims
+ * (tests/manoeuvre) */
+#define PITCH_KP 6.0
+#define PITCH_KI 4.0
 
 struct hq_pilot {
   hq_pilot_settings set;
   int input[HQ_PILOT_MAX_LOOPS];  /* pilot-input index of each loop */
   int sign[HQ_PILOT_MAX_LOOPS];
   int state[HQ_PILOT_MAX_LOOPS];  /* index of the loop's filter state, or -1 */
+  int integral[HQ_PILOT_MAX_LOOPS]; /* index of the loop's integrated error, or -1 */
+  int w_state[HQ_PILOT_MAX_LOOPS]; /* load factor: the filter of the body velocity w, or -1 */
+  double per_acc[HQ_PILOT_MAX_LOOPS]; /* pitch loops: input per unit of pitch acceleration (1 otherwise) */
   double range[HQ_PILOT_MAX_LOOPS][2]; /* the input's min and max, SI */
   int heading_state[HQ_PILOT_MAX_LOOPS]; /* the heading held (a constant state), or -1 */
   int nstates;
 };
 
-static const char *const variable_names[HQ_PILOT_NVARIABLES] = {"bank angle", "sideslip", "flight path", "airspeed"};
+static const char *const variable_names[HQ_PILOT_NVARIABLES] = {"bank angle", "sideslip", "flight path", "airspeed",
+                                                                  "pitch rate", "load factor"};
 /* engineering defaults for the loops the method does not have (elevator rad per rad of flight
  * path, throttle per m/s): chosen on the F-16 at its nominal trim (models/f16), where 2 and 1 for
  * the flight path already diverge with the phugoid; other aircraft give their own */
-static const struct { double kp, kd; } extra_gains[HQ_PILOT_NVARIABLES] = {
-  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5}, [HQ_PILOT_AIRSPEED] = {0.1, 0.2}};
+static const struct { double kp, kd, ki; } extra_gains[HQ_PILOT_NVARIABLES] = {
+  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5, 0}, [HQ_PILOT_AIRSPEED] = {0.1, 0.2, 0},
+  [HQ_PILOT_PITCH_RATE] = {PITCH_KP, 0, PITCH_KI}, [HQ_PILOT_LOAD_FACTOR] = {PITCH_KP, 0, PITCH_KI}};
 
 void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
 
-void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd)
+void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd, double *ki)
 {
+  *ki = 0;
   if (v == HQ_PILOT_BANK) *kp = hq_pilot_method_gains.kp_bank, *kd = hq_pilot_method_gains.kd_bank;
   else if (v == HQ_PILOT_SIDESLIP) *kp = hq_pilot_method_gains.kp_sideslip, *kd = hq_pilot_method_gains.kd_sideslip;
-  else if ((unsigned)v < HQ_PILOT_NVARIABLES) *kp = extra_gains[v].kp, *kd = extra_gains[v].kd;
+  else if ((unsigned)v < HQ_PILOT_NVARIABLES) *kp = extra_gains[v].kp, *kd = extra_gains[v].kd, *ki = extra_gains[v].ki;
   else *kp = *kd = 0;
 }
 
@@ -53,7 +65,7 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
   memset(l, 0, sizeof *l);
   l->holds = holds;
   snprintf(l->input, sizeof l->input, "%s", input);
-  hq_pilot_default_gains(holds, &l->kp, &l->kd);
+  hq_pilot_default_gains(holds, &l->kp, &l->kd, &l->ki);
   l->tau_d = default_tau_d;
   l->reference = reference;
   l->change.shape = HQ_SIM_STEP;
@@ -70,7 +82,7 @@ static hq_status effect(const hq_aircraft *ac, const double *x0, const double *u
   hq_control_settle(ac, u, x);
   hq_status s = hq_dynamics_eval(ac, x, u, xdot, NULL);
   *acc = v == HQ_PILOT_BANK ? xdot[HQ_X_P] : v == HQ_PILOT_SIDESLIP ? -xdot[HQ_X_R]
-        : v == HQ_PILOT_FLIGHT_PATH ? xdot[HQ_X_Q] : xdot[HQ_X_VT];
+        : v == HQ_PILOT_AIRSPEED ? xdot[HQ_X_VT] : xdot[HQ_X_Q];
   return s;
 }
 
@@ -78,7 +90,7 @@ static hq_status check_loop(const hq_aircraft *ac, const hq_pilot_loop *l, int k
 {
   if ((unsigned)l->holds >= HQ_PILOT_NVARIABLES) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: unknown variable", k + 1);
   const char *what = variable_names[l->holds];
-  if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)))
+  if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)) || !(l->ki >= 0 && isfinite(l->ki)))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the gains must be finite and not negative", k + 1,
                        what);
   if (!(l->heading_gain >= 0 && isfinite(l->heading_gain)) || (l->heading_gain > 0 && l->holds != HQ_PILOT_BANK))
@@ -133,23 +145,32 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
     p->range[k][0] = in->min;
     p->range[k][1] = in->max;
     p->state[k] = l->holds != HQ_PILOT_BANK ? p->nstates++ : -1;
+    p->integral[k] = l->ki > 0 ? p->nstates++ : -1;
+    p->w_state[k] = l->ki > 0 && l->holds == HQ_PILOT_LOAD_FACTOR ? p->nstates++ : -1;
     p->heading_state[k] = l->heading_gain > 0 ? p->nstates++ : -1;
-    if (l->sign) {
-      if (l->sign != 1 && l->sign != -1) {
-        hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the sign must be -1, 1 or 0 (found), got %d", k + 1, l->sign);
-        goto fail;
-      }
-      p->sign[k] = l->sign;
-      continue;
+    if (l->sign != 1 && l->sign != -1 && l->sign != 0) {
+      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the sign must be -1, 1 or 0 (found), got %d", k + 1, l->sign);
+      goto fail;
     }
-    /* the sign: a central difference of one degree (or 1 % of the input's range) about u0 */
+    p->sign[k] = l->sign;
+    p->per_acc[k] = 1;
+    int pitch = l->holds == HQ_PILOT_PITCH_RATE || l->holds == HQ_PILOT_LOAD_FACTOR;
+    if (l->sign && !pitch) continue;
+    /* the effect: a central difference of one degree (or 1 % of the input's range) about u0 */
     double h = fmin(1 * DEG, 0.01 * (in->max - in->min)), u[HQ_AC_MAX_INPUTS], ap, am;
     memcpy(u, u0, (size_t)ac->nu * sizeof *u);
     u[p->input[k]] = u0[p->input[k]] + h;
     hq_status s1 = effect(ac, x0, u, l->holds, &ap);
     u[p->input[k]] = u0[p->input[k]] - h;
     hq_status s2 = effect(ac, x0, u, l->holds, &am);
-    if (s1 || s2 || !(ap != am)) {
+    if (s1 || s2 || !isfinite(ap - am)) {
+      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the model cannot be evaluated about the operating point", k + 1);
+      goto fail;
+    }
+    if (pitch) /* gains in pitch acceleration; an input without effect (a control at zero authority) is not moved */
+      p->per_acc[k] = ap != am ? 2 * h / fabs(ap - am) : 0;
+    if (l->sign) continue;
+    if (!(ap != am)) {
       hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: input '%s' has no effect on the %s at the operating point",
                   k + 1, l->input, variable_names[l->holds]);
       goto fail;
@@ -167,14 +188,23 @@ void hq_pilot_free(hq_pilot *p) { free(p); }
 int hq_pilot_loop_sign(const hq_pilot *p, int k) { return k >= 0 && k < p->set.nloops ? p->sign[k] : 0; }
 
 /* The measured variable of a loop (the flight path from the navigation equations' climb rate). */
-static double measure(hq_pilot_variable var, const double *x)
+static double measure(hq_pilot_variable var, const double *x, double g)
 {
   switch (var) {
   case HQ_PILOT_BANK: return x[HQ_X_PHI];
   case HQ_PILOT_SIDESLIP: return x[HQ_X_BETA];
   case HQ_PILOT_AIRSPEED: return x[HQ_X_VT];
+  case HQ_PILOT_PITCH_RATE: return x[HQ_X_Q];
+  case HQ_PILOT_LOAD_FACTOR: return hq_manoeuvre_load_factor(x, g);
   default: return hq_manoeuvre_gamma(x);
   }
+}
+
+double hq_manoeuvre_load_factor(const double *x, double g)
+{
+  double vt = x[HQ_X_VT], a = x[HQ_X_ALPHA], b = x[HQ_X_BETA];
+  double u = vt * cos(a) * cos(b), v = vt * sin(b);
+  return cos(x[HQ_X_THETA]) * cos(x[HQ_X_PHI]) + (x[HQ_X_Q] * u - x[HQ_X_P] * v) / g;
 }
 
 double hq_manoeuvre_gamma(const double *x)
@@ -185,13 +215,16 @@ double hq_manoeuvre_gamma(const double *x)
   return asin(hq_clamp(climb / vt, -1.0, 1.0));
 }
 
+static double body_w(const double *x) { return x[HQ_X_VT] * sin(x[HQ_X_ALPHA]) * cos(x[HQ_X_BETA]); }
+
 static void pilot_start(const void *ctl, const hq_aircraft *ac, const double *x0, const double *u0, double *xc0)
 {
-  (void)ac;
   (void)u0;
   const hq_pilot *p = ctl;
   for (int k = 0; k < p->set.nloops; k++) {
-    if (p->state[k] >= 0) xc0[p->state[k]] = measure(p->set.loop[k].holds, x0); /* the filter at rest */
+    if (p->state[k] >= 0) xc0[p->state[k]] = measure(p->set.loop[k].holds, x0, ac->model->gravity); /* at rest */
+    if (p->integral[k] >= 0) xc0[p->integral[k]] = 0;
+    if (p->w_state[k] >= 0) xc0[p->w_state[k]] = body_w(x0);
     if (p->heading_state[k] >= 0) xc0[p->heading_state[k]] = x0[HQ_X_PSI];
   }
 }
@@ -203,7 +236,7 @@ static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const
   memcpy(u, us, (size_t)ac->nu * sizeof *u);
   for (int k = 0; k < p->set.nloops; k++) {
     const hq_pilot_loop *l = &p->set.loop[k];
-    double y = measure(l->holds, x), ydot;
+    double y = measure(l->holds, x, ac->model->gravity), ydot;
     if (l->holds == HQ_PILOT_BANK) {
       double phi = x[HQ_X_PHI], th = x[HQ_X_THETA];
       ydot = x[HQ_X_P] + tan(th) * (x[HQ_X_Q] * sin(phi) + x[HQ_X_R] * cos(phi));
@@ -217,8 +250,26 @@ static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const
       ref += l->heading_gain * e;
       xcdot[p->heading_state[k]] = 0;
     }
+    double e = ref - y, e_int = e;
+    if (l->holds == HQ_PILOT_LOAD_FACTOR) { /* as a pitch rate */
+      double to_rate = ac->model->gravity / fmax(x[HQ_X_VT], 1.0);
+      e *= to_rate;
+      ydot *= to_rate;
+      e_int = e;
+      if (p->w_state[k] >= 0) { /* the integral on the body nz itself, n - w'/g, w' filtered */
+        double wdot = (body_w(x) - xc[p->w_state[k]]) / l->tau_d;
+        xcdot[p->w_state[k]] = wdot;
+        e_int = e + wdot / fmax(x[HQ_X_VT], 1.0);
+      }
+    }
     const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
-    double v = us[p->input[k]] + p->sign[k] * (l->kp * (ref - y) - l->kd * ydot);
+    double gain = p->sign[k] * p->per_acc[k];
+    double v = us[p->input[k]] + gain * (l->kp * e - l->kd * ydot);
+    if (p->integral[k] >= 0) {
+      v += gain * l->ki * xc[p->integral[k]];
+      double push = p->sign[k] * e; /* the way the error moves the input */
+      xcdot[p->integral[k]] = (v >= in->max && push > 0) || (v <= in->min && push < 0) ? 0 : e_int;
+    }
     u[p->input[k]] = hq_clamp(v, in->min, in->max);
   }
 }

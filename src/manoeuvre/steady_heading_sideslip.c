@@ -27,4 +27,5 @@ const hq_manoeuvre_type hq_manoeuvre_steady_heading_sideslip = {
   "rudder, aileron",
   plan,
   check,
+  0,
 };

@@ -45,4 +45,5 @@ const hq_manoeuvre_type hq_manoeuvre_trim_margin = {
   "elevator",
   plan,
   check,
+  0,
 };
