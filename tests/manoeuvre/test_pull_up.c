@@ -3,9 +3,11 @@
  * nz reaches 1.5 g, less the level trim's, equals the static pull-up trim's increment (hq_trim,
  * HQ_TRIM_PULLUP at the speed and altitude of that moment) within 0.2 deg (the issue's
  * tolerance), on the F-16 (models/f16, 502 and 300 ft/s at sea level) and on the Flying-V
- * (models/flying-v, M 0.3 at sea level, MTOW at the forward CG, both datasets). The simulated
- * moment is not quite steady (alpha is still rising and the path is not level), so the two
- * differ by the pitch damping and the alpha-rate terms of that instant. The push-over reaches
+ * (models/flying-v, M 0.3 at sea level, MLW at the forward CG, both datasets; MTOW's thrust cannot
+ * hold the speed in the climb the pull-up turns into, which a static trim needs, and the speed
+ * loop has ten times its default gain, which is the F-16's). The static trim is the pull-up
+ * through the run's path angle at its speed, altitude and nz at the comparison time; what is
+ * left between the two is the unsteadiness of that instant (alpha's rate, checked small). The push-over reaches
  * 0.5 g; the approach pull-up is flown at 1.23 times the stall speed the trim finds; the take-off
  * rotation reaches 3 deg/s or says why not; a pitch input at zero authority fails the pull-up
  * with the input left where the trim put it. */
