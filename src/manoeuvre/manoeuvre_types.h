@@ -22,7 +22,8 @@ extern const hq_manoeuvre_type hq_manoeuvre_take_off_rotation;
  * hold s, the speed held with the throttle; the check: the value reaches target. */
 hq_status hq_manoeuvre_symmetric_plan(const hq_manoeuvre_setup *c, hq_pilot_variable v, double target, double ramp,
                                       double hold, hq_manoeuvre_plan *p, hq_diag *d);
-void hq_manoeuvre_symmetric_check(const hq_manoeuvre_plan *p, const hq_sim_history *h, hq_manoeuvre_result *r);
+void hq_manoeuvre_symmetric_check(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
+                                  hq_manoeuvre_result *r);
 
 /* The steady-heading family (steady_heading.c): the crosswind's sideslip asin(30 kt / V_CAS);
  * the plan (sideslip beta held within tol_rel |beta| + tol_abs, the start's heading, path and

@@ -7,19 +7,12 @@ static hq_status plan(const hq_manoeuvre_setup *c, hq_manoeuvre_plan *p, hq_diag
   return hq_manoeuvre_symmetric_plan(c, HQ_PILOT_LOAD_FACTOR, 0.5, 1.0, 8.0, p, d);
 }
 
-static void check(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
-                  hq_manoeuvre_result *r)
-{
-  (void)c;
-  hq_manoeuvre_symmetric_check(p, h, r);
-}
-
 const hq_manoeuvre_type hq_manoeuvre_push_over = {
   "push-over",
   "push over to 0.5 g (body nz) at the condition's speed",
   "spec/method.md section 6 (Asaro et al. 2025)",
   "elevator",
   plan,
-  check,
+  hq_manoeuvre_symmetric_check,
   0,
 };

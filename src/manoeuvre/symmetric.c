@@ -36,8 +36,10 @@ hq_status hq_manoeuvre_symmetric_plan(const hq_manoeuvre_setup *c, hq_pilot_vari
   return HQ_OK;
 }
 
-void hq_manoeuvre_symmetric_check(const hq_manoeuvre_plan *p, const hq_sim_history *h, hq_manoeuvre_result *r)
+void hq_manoeuvre_symmetric_check(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
+                                  hq_manoeuvre_result *r)
 {
+  (void)c;
   int load = (hq_pilot_variable)p->param[3] == HQ_PILOT_LOAD_FACTOR;
   const double *t = hq_manoeuvre_column(h, "time"), *y = hq_manoeuvre_column(h, load ? "nz" : "q");
   size_t n = h->n;

@@ -11,19 +11,12 @@ static hq_status plan(const hq_manoeuvre_setup *c, hq_manoeuvre_plan *p, hq_diag
   return hq_manoeuvre_symmetric_plan(c, HQ_PILOT_PITCH_RATE, 3 * DEG, 0.5, 3.0, p, d);
 }
 
-static void check(const hq_manoeuvre_setup *c, const hq_manoeuvre_plan *p, const hq_sim_history *h,
-                  hq_manoeuvre_result *r)
-{
-  (void)c;
-  hq_manoeuvre_symmetric_check(p, h, r);
-}
-
 const hq_manoeuvre_type hq_manoeuvre_take_off_rotation = {
   "take-off-rotation",
   "pitch rate of 3 deg/s at the rotation speed 1.2 V_stall (fly it at MTOW), in free air",
   "spec/method.md section 6 (Asaro et al. 2025), flown in free air as the method does",
   "elevator",
   plan,
-  check,
+  hq_manoeuvre_symmetric_check,
   1.2,
 };

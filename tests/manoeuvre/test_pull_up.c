@@ -1,17 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The pull-up family, two routes: the pitch input of the simulated 1.5 g pull-up at the moment
- * nz reaches 1.5 g, less the level trim's, equals the static pull-up trim's increment (hq_trim,
- * HQ_TRIM_PULLUP at the speed and altitude of that moment) within 0.2 deg (the issue's
- * tolerance), on the F-16 (models/f16, 502 and 300 ft/s at sea level) and on the Flying-V
+/* The pull-up family. Two routes: the pitch input of the simulated 1.5 g pull-up, less the level
+ * trim's, equals the static pull-up trim's increment within 0.2 deg (the issue's tolerance), the
+ * static trim being the pull-up through the run's path angle at its speed, altitude and nz 5 s
+ * after the ramp; what is left between the two is the unsteadiness of that instant (alpha's
+ * rate, checked small). On the F-16 (models/f16, 502 and 300 ft/s at sea level) and the Flying-V
  * (models/flying-v, M 0.3 at sea level, MLW at the forward CG, both datasets; MTOW's thrust cannot
  * hold the speed in the climb the pull-up turns into, which a static trim needs, and the speed
- * loop has ten times its default gain, which is the F-16's). The static trim is the pull-up
- * through the run's path angle at its speed, altitude and nz at the comparison time; what is
- * left between the two is the unsteadiness of that instant (alpha's rate, checked small). The push-over reaches
- * 0.5 g; the approach pull-up is flown at 1.23 times the stall speed the trim finds; the take-off
- * rotation reaches 3 deg/s or says why not; a pitch input at zero authority fails the pull-up
- * with the input left where the trim put it. */
+ * loop has ten times its default gain, which is the F-16's). The push-over reaches 0.5 g; the
+ * approach pull-up is flown at 1.23 times the stall speed the trim finds; the take-off rotation
+ * reaches 3 deg/s; the smallest elevator authority of a pull-up uses the whole travel. */
 #include "check.h"
+#include "hqkit/authority.h"
 #include "hqkit/manoeuvre.h"
 #include "hqkit/trim.h"
 #include "load_model.h"
@@ -122,8 +121,8 @@ static void test_flying_v(void)
 
 /* The rest of the family on the F-16 at 502 ft/s: the push-over reaches 0.5 g; the approach
  * pull-up flies at 1.23 times the lowest trimmable speed, found here by the trim's own stall
- * search; the take-off rotation reaches 3 deg/s; with the elevator's effectiveness at zero the
- * pull-up is not met and the pilot leaves the elevator where the trim put it. */
+ * search; the take-off rotation reaches 3 deg/s; the minimum elevator authority of the pull-up
+ * at 300 ft/s uses the whole travel. */
 static void test_family(void)
 {
   hq_model *m = load("models/f16/f16.yaml");
@@ -165,22 +164,15 @@ static void test_family(void)
   CHECK(hq_manoeuvre_target(hq_manoeuvre_find("pull-up"), &ac, &t, &same, &vs, &d) == HQ_OK);
   CHECK(same.vt == t.vt && isnan(vs));
 
-  /* no elevator authority: not met, the elevator never moves */
-  hq_aircraft weak = ac;
-  int e = hq_model_effector(m, "elevator");
-  CHECK(hq_aircraft_set_effectiveness(&weak, e, 0, &d) == HQ_OK);
-  hq_trim_result rw;
-  hq_trim_target tw = t;
-  tw.u_fixed[hq_model_input(m, "elevator")] = r0.u[hq_model_input(m, "elevator")];
-  snprintf(tw.axis_input[HQ_TRIM_PITCH], sizeof tw.axis_input[0], "none");
-  if (trim_solve_target(&weak, &tw, &rw) == HQ_OK) {
-    hq_manoeuvre_settings sw = s;
-    sw.sign[HQ_PILOT_LOAD_FACTOR] = -1;
-    hq_manoeuvre_setup cw = {&weak, rw.x, rw.u, &sw};
-    CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("pull-up"), &cw, &r, NULL, &d) == HQ_OK);
-    CHECK(!r.met && r.first_failed >= 0);
-    CHECK_ABS(r.max_deflection[e], r0.out.deflection[e], 1e-12);
-  }
+  /* the smallest elevator that still pulls 1.5 g at 300 ft/s: found below the data's, and the
+   * answer's own run uses the whole travel (less would not do, by the bisection's bracket) */
+  hq_authority_result ar;
+  t.vt = 300 * FT;
+  CHECK(hq_authority_search(hq_manoeuvre_find("pull-up"), &ac, &t, &s, "elevator", NULL, &ar, &d) == HQ_OK);
+  CHECK(ar.verdict == HQ_AUTHORITY_FOUND && ar.k > 0 && ar.k < 1 && ar.k_fail < ar.k && ar.at_k.met);
+  CHECK_ABS(fabs(ar.deflection), 25 * DEG, 0.01 * DEG);
+  printf("pull-up at 300 ft/s: elevator authority factor %.4f (not met at %.4f), deflection %.3f deg\n", ar.k, ar.k_fail,
+         ar.deflection / DEG);
   hq_model_free(m);
 }
 
