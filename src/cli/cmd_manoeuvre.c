@@ -26,18 +26,22 @@ static const char *help =
   "pilot:\n"
   "  --roll NAME --yaw NAME --pitch NAME --thrust NAME   pilot inputs per axis (aileron, rudder,\n"
   "                      elevator, throttle)\n"
-  "  --kp-bank G --kd-bank G --kp-sideslip G --kd-sideslip G   loop gains, input angle per angle of\n"
-  "                      error (5000deg/rad, the method's) and per its rate (1000deg*s/rad)\n"
-  "  --heading-gain G    bank per heading error in the steady-heading runs (default 2deg/deg; 0: wings\n"
-  "                      held at the trim's bank)\n"
+  "  --kp-bank G --kd-bank G --kp-sideslip G --kd-sideslip G   loop gains with their units, input\n"
+  "                      angle per angle of error (the method's 5000deg/rad) and per its rate (the\n"
+  "                      method's 1000deg*s/rad for the bank, 5000deg*s/rad for the sideslip); a bare\n"
+  "                      number is refused (the method's gains mix deg and rad); not negative\n"
+  "  --heading-gain G    bank per heading error in the steady-heading runs (default 2deg/deg, or a\n"
+  "                      plain 2: the same in any angle unit; 0: wings held at the trim's bank)\n"
   "  --settle TIME       duration of the steady manoeuvres (default 60s)\n"
-  "  --engine N          the engine (1-based) that fails in the one-engine-inoperative cases (1)\n"
+  "  --engine N          the engine (1 to the model's count) that fails in the one-engine-inoperative\n"
+  "                      cases (1)\n"
   "authority:\n"
   "  --authority CONTROL the smallest factor on CONTROL's effectiveness (an effector, or a surface\n"
   "                      input: the effectors it drives) with which the manoeuvre is still met, each\n"
   "                      try trimmed anew: the factor, the control's Cl, Cm, Cn per deg at that trim,\n"
   "                      the deflection used; or 'not needed' / 'not met at any factor' and why\n"
-  "  --k-max K           the largest factor tried (default 8)\n"
+  "  --k-max K           the largest factor tried (default 8, at least 1)\n"
+  "  --tol T             the search's relative tolerance on the factor, in (0, 1) (default 0.002)\n"
   "  --dt TIME           integration step (default 0.01s)\n"
   "output:\n"
   "  --output FILE.csv   the time history (the columns and units of hqkit sim)\n"
@@ -45,8 +49,12 @@ static const char *help =
   "  --json              the verdict as JSON (keys in --help of the library: manoeuvre, met,\n"
   "                      first_failed, checks, surfaces, loops, run)\n"
   "aircraft:\n" HQ_CLI_AIRCRAFT_HELP
+  "\nA run that stops early (it diverged, left a table's or the atmosphere's range) is not met: its\n"
+  "first failed check is 'run completed', the reason is printed, and --output holds the history up\n"
+  "to the stop (its last line '# stopped at ...').\n"
   "\nexit codes: 0 met (with --authority: found or not needed), 9 not met (not met at any factor),\n"
-  "1 usage, 2 malformed model, 3 not trimmable, 4 file error, 7 out of memory.\n";
+  "1 usage (every bad setting, naming its option), 2 malformed model, 3 not trimmable, 4 file error,\n"
+  "7 out of memory.\n";
 
 typedef struct {
   const char *path, *name, *output, *authority;
@@ -65,6 +73,28 @@ static void list(void)
   }
 }
 
+/* A pilot gain: a number with its unit of dimension dim (angle per angle, HQ_DIM_NONE, or per
+ * angular rate, HQ_DIM_TIME), never a bare number (the method states its gains as deg of input
+ * per rad of error: "5000" would be 5000 rad/rad, 57 times the method's), not negative. */
+static int gain(const char *opt, const char *v, hq_dim dim, const char *example, double *dst)
+{
+  char err[300];
+  int off = 0;
+  if (!v) return hq_cli_usage_error("manoeuvre", "%s needs a gain with its unit, e.g. %s %s", opt, opt, example);
+  hq_status s = hq_quantity_parse(v, dim, 1, dst, &off, err, sizeof err);
+  if (!s && hq_dim_equal(dim, HQ_DIM_NONE)) { /* a ratio of angles: the parser takes a bare number */
+    char *end;
+    (void)strtod(v, &end);
+    while (*end == ' ' || *end == '\t') end++;
+    if (!*end) s = HQ_EINPUT, snprintf(err, sizeof err, "missing unit");
+  }
+  if (s)
+    return hq_cli_usage_error("manoeuvre", "%s %s: %s; %s takes a gain with its unit, e.g. %s %s", opt, v, err, opt, opt,
+                              example);
+  if (*dst < 0) return hq_cli_usage_error("manoeuvre", "%s %s: a gain must not be negative", opt, v);
+  return 0;
+}
+
 /* 0, -1 after printing help or the list, or an exit code after a usage message. */
 static int parse(int argc, char **argv, manoeuvre_args *c)
 {
@@ -79,14 +109,25 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
     int r = hq_cli_point_opt("manoeuvre", argc, argv, &i, &c->po);
     if (r < 0) return HQ_EUSAGE;
     if (r) continue;
-    struct { const char *opt; hq_dim dim; double *dst; } q[] = {
-      {"--kp-bank", HQ_DIM_NONE, &c->set.gains.kp_bank}, {"--kd-bank", HQ_DIM_TIME, &c->set.gains.kd_bank},
-      {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip},
-      {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip},
-      {"--settle", HQ_DIM_TIME, &c->set.settle}, {"--dt", HQ_DIM_TIME, &c->set.dt},
-      {"--k-max", HQ_DIM_NONE, &c->ao.k_max}, {"--heading-gain", HQ_DIM_NONE, &c->set.heading_gain},
+    struct { const char *opt; hq_dim dim; double *dst; const char *example; } g[] = {
+      {"--kp-bank", HQ_DIM_NONE, &c->set.gains.kp_bank, "5000deg/rad"},
+      {"--kd-bank", HQ_DIM_TIME, &c->set.gains.kd_bank, "1000deg*s/rad"},
+      {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip, "5000deg/rad"},
+      {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip, "5000deg*s/rad"},
     };
     int done = 0;
+    for (size_t k = 0; k < sizeof g / sizeof g[0] && !done; k++)
+      if (strcmp(a, g[k].opt) == 0) {
+        if (gain(a, v, g[k].dim, g[k].example, g[k].dst)) return HQ_EUSAGE;
+        i++;
+        done = 1;
+      }
+    if (done) continue;
+    struct { const char *opt; hq_dim dim; double *dst; } q[] = {
+      {"--settle", HQ_DIM_TIME, &c->set.settle}, {"--dt", HQ_DIM_TIME, &c->set.dt},
+      {"--k-max", HQ_DIM_NONE, &c->ao.k_max}, {"--tol", HQ_DIM_NONE, &c->ao.tol},
+      {"--heading-gain", HQ_DIM_NONE, &c->set.heading_gain},
+    };
     for (size_t k = 0; k < sizeof q / sizeof q[0] && !done; k++)
       if (strcmp(a, q[k].opt) == 0) {
         if (hq_cli_quantity("manoeuvre", a, v, q[k].dim, q[k].dst)) return HQ_EUSAGE;
@@ -114,8 +155,8 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
     if (strcmp(a, "--engine") == 0) {
       char *end;
       long e = v ? strtol(v, &end, 10) : 0;
-      if (!v || *end || e < 1 || e > HQ_AC_MAX_ENGINES)
-        return hq_cli_usage_error("manoeuvre", "--engine takes an engine number from 1");
+      if (!v || end == v || *end || e < 1 || e > HQ_AC_MAX_ENGINES)
+        return hq_cli_usage_error("manoeuvre", "--engine %s: takes an engine number from 1", v ? v : "(none)");
       c->set.failed_engine = (int)e - 1;
       i++;
       continue;
@@ -146,9 +187,30 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
                                                       "(hqkit manoeuvre --list names them)");
   if (!hq_manoeuvre_find(c->name))
     return hq_cli_usage_error("manoeuvre", "no manoeuvre '%s' (hqkit manoeuvre --list names them)", c->name);
-  if (!(c->set.settle > 0) || !(c->set.dt > 0))
-    return hq_cli_usage_error("manoeuvre", "--settle and --dt must be positive");
+  if (!(c->set.settle > 0)) return hq_cli_usage_error("manoeuvre", "--settle must be positive");
+  if (!(c->set.dt > 0)) return hq_cli_usage_error("manoeuvre", "--dt must be positive");
   if (!(c->set.heading_gain >= 0)) return hq_cli_usage_error("manoeuvre", "--heading-gain must not be negative");
+  if (!(c->ao.k_max >= 1)) return hq_cli_usage_error("manoeuvre", "--k-max must be at least 1, got %g", c->ao.k_max);
+  if (!(c->ao.tol > 0 && c->ao.tol < 1))
+    return hq_cli_usage_error("manoeuvre", "--tol must be in (0, 1) (a relative tolerance), got %g", c->ao.tol);
+  return 0;
+}
+
+/* The settings that name parts of the model: the failing engine, the searched control. */
+static int check_model_settings(const manoeuvre_args *c, const hq_model *m)
+{
+  if (c->set.failed_engine >= m->nengines)
+    return hq_cli_usage_error("manoeuvre", "--engine %d: model '%s' has %d engine%s", c->set.failed_engine + 1, m->name,
+                              m->nengines, m->nengines == 1 ? "" : "s");
+  if (c->authority && hq_model_effector(m, c->authority) < 0 && hq_model_input(m, c->authority) < 0) {
+    char names[512];
+    size_t n = 0;
+    names[0] = '\0';
+    for (int k = 0; k < m->neffectors && n < sizeof names; k++)
+      n += (size_t)snprintf(names + n, sizeof names - n, "%s%s", n ? ", " : "", m->effectors[k].name);
+    return hq_cli_usage_error("manoeuvre", "--authority %s: model '%s' has no effector or surface input '%s' "
+                              "(effectors: %s)", c->authority, m->name, c->authority, names);
+  }
   return 0;
 }
 
@@ -246,6 +308,10 @@ int hq_cmd_manoeuvre(int argc, char **argv)
   hq_diag d;
   hq_model *m = hq_model_load(c.path, &d);
   if (!m) return hq_cli_fail(&d);
+  if ((rc = check_model_settings(&c, m))) {
+    hq_model_free(m);
+    return rc;
+  }
   hq_aircraft ac;
   hq_trim_target t;
   hq_trim_problem *tp = NULL;

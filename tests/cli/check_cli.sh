@@ -40,15 +40,15 @@ tail -n 1 "$tmp/dive.csv" | grep -q "^# stopped" && pass=$((pass+1)) || { fail=$
 expect 1 "" -- "$hq" sim $F16 --tas 502ft/s --input elevator:wobble,amplitude=1deg
 # hqkit manoeuvre: the list, met (0), not met (9), the history, bad settings (1)
 expect 0 "bank-to-bank" -- "$hq" manoeuvre --list
-expect 0 "bank-to-bank: MET" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s
-expect 9 "first failed: bank held" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s --output "$tmp/shs.csv"
+expect 0 "bank-to-bank: MET" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kp-sideslip 40deg/deg --kd-sideslip 10s
+expect 9 "first failed: bank held" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40deg/deg --kd-sideslip 10s --output "$tmp/shs.csv"
 head -n 2 "$tmp/shs.csv" | grep -q "^time \[s\],VT \[ft/s\]" && pass=$((pass+1)) || { fail=$((fail+1)); echo "FAIL: shs.csv has no header"; }
 expect 0 '"met": true' -- "$hq" manoeuvre $F16 trim-margin --tas 502ft/s --json
 expect 1 "no manoeuvre 'loop'" -- "$hq" manoeuvre $F16 loop --tas 502ft/s
 expect 1 "no pilot input 'drag_rudder'" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --yaw drag_rudder
 expect 1 "kd-bank" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --kd-bank 17
-expect 0 "authority of rudder: found at factor 0.42" -- "$hq" manoeuvre tests/authority/data/yaw.yaml steady-heading-sideslip --tas 100m/s --kp-sideslip 40 --kd-sideslip 10s --heading-gain 0 --authority rudder
-expect 9 "not met at any factor" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40 --kd-sideslip 10s --authority rudder
+expect 0 "authority of rudder: found at factor 0.42" -- "$hq" manoeuvre tests/authority/data/yaw.yaml steady-heading-sideslip --tas 100m/s --kp-sideslip 40deg/deg --kd-sideslip 10s --heading-gain 0 --authority rudder
+expect 9 "not met at any factor" -- "$hq" manoeuvre $F16 steady-heading-sideslip --tas 502ft/s --kp-sideslip 40deg/deg --kd-sideslip 10s --authority rudder
 expect 1 "no effector or surface input 'canard'" -- "$hq" manoeuvre $F16 bank-to-bank --tas 502ft/s --authority canard
 expect 0 "" -- "$hq" sim $F16 --tas 502ft/s --cg 0.30 --input rudder:doublet,amplitude=5deg,width=1s,start=2s --duration 30s --output "$tmp/dr.csv"
 expect 0 "damping ratio zeta" -- "$hq" logdec "$tmp/dr.csv" --signal beta --from 5s
