@@ -2,3 +2,4 @@
 hq_test(test_pilot SOURCES test_pilot.c LIBS hq_manoeuvre hq_trim)
 hq_test(test_manoeuvres SOURCES test_manoeuvres.c LIBS hq_manoeuvre hq_trim)
 hq_test(test_f16_bank_to_bank_roll_mode SOURCES test_f16_bank_to_bank_roll_mode.c LIBS hq_manoeuvre hq_trim hq_linear)
+hq_test(test_f16_manoeuvres SOURCES test_f16_manoeuvres.c LIBS hq_manoeuvre hq_trim hq_linear)
