@@ -30,6 +30,9 @@ static const char *help =
   "                      angle per angle of error (the method's 5000deg/rad) and per its rate (the\n"
   "                      method's 1000deg*s/rad for the bank, 5000deg*s/rad for the sideslip); a bare\n"
   "                      number is refused (the method's gains mix deg and rad); not negative\n"
+  "  --kp-pitch G --ki-pitch G   the pull-up family's pitch-rate and load-factor loops, pitch\n"
+  "                      acceleration per unit error (default '6 1/s' and '4 1/s^2'; the input moved is\n"
+  "                      that acceleration over the input's effect at the trim)\n"
   "  --heading-gain G    bank per heading error in the steady-heading runs (default 2deg/deg, or a\n"
   "                      plain 2: the same in any angle unit; 0: wings held at the trim's bank)\n"
   "  --settle TIME       duration of the steady manoeuvres (default 60s)\n"
@@ -114,6 +117,8 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
       {"--kd-bank", HQ_DIM_TIME, &c->set.gains.kd_bank, "1000deg*s/rad"},
       {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip, "5000deg/rad"},
       {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip, "5000deg*s/rad"},
+      {"--kp-pitch", HQ_DIM_FREQUENCY, &c->set.kp_pitch, "6 1/s"},
+      {"--ki-pitch", ((hq_dim){0, 0, -2, 0, 0}), &c->set.ki_pitch, "4 1/s^2"},
     };
     int done = 0;
     for (size_t k = 0; k < sizeof g / sizeof g[0] && !done; k++)

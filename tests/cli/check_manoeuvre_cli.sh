@@ -38,6 +38,8 @@ expect 1 "\-\-kd-sideslip 10: missing unit" -- $M --kd-sideslip 10
 expect 1 "\-\-kp-bank 5000deg: expected a dimensionless number" -- $M --kp-bank 5000deg
 expect 1 "\-\-kd-bank 1000deg/rad: expected a time" -- $M --kd-bank 1000deg/rad
 expect 1 "\-\-kp-bank -5000deg/rad: a gain must not be negative" -- $M --kp-bank -5000deg/rad
+expect 1 "\-\-kp-pitch 6: missing unit: expected a frequency" -- $M --kp-pitch 6
+expect 1 "\-\-ki-pitch -4 1/s^2: a gain must not be negative" -- $M --ki-pitch "-4 1/s^2"
 expect 1 "\-\-kd-bank needs a gain with its unit" -- $M --kd-bank
 # the engine that fails: from 1 to the model's count
 expect 1 "\-\-engine 2: model 'f16' has 1 engine" -- $M --engine 2
