@@ -17,6 +17,7 @@
 #include "hqkit/authority.h"
 #include "hqkit/plot.h"
 #include "hqkit/vlm.h"
+#include "hqkit/sizing.h"
 #include "hqkit/study.h"
 
 #endif

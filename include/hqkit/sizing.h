@@ -1,0 +1,105 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Control-surface sizing (spec/method.md section 8): which runs of trailing-edge parts, with
+ * which hinge line, become which surfaces, so that every sizing case's needs are met inside the
+ * deflection limits, at the least area.
+ *
+ * A region (the outer-wing trailing edge, a winglet) is cut into nstrip parts (0 inboard, the
+ * last at the tip) and nhinge hinge positions; a candidate surface is a run of adjacent parts
+ * with one hinge (no steps, no holes). Each part and hinge has an area and, at every sizing
+ * case, a power on each axis the region serves: the moment coefficient per rad of the part's
+ * pair of surfaces moved symmetrically (pitch, Cm) or antisymmetrically (roll, Cl), or, on a
+ * winglet, the yawing moment of the pair moved together (yaw, Cn). A surface's power is the sum
+ * of its parts' (the lattice is linear in the deflection), and a surface deflects either way, so
+ * its power's sign does not matter, only its magnitude.
+ *
+ * A sizing case is a condition with needs that must be met at once: the moment coefficient
+ * magnitude each axis must produce (from the minimum-authority search: the control's derivative
+ * at the found factor times the deflection it used) and the deflection limit. A surface that
+ * serves two axes (an elevon trims and rolls) shares its travel: |a| + |b| <= limit, a and b its
+ * pitch and roll deflections. Whether a layout meets a case is then a small linear programme
+ * solved exactly (hq_sizing_case_met: the shared surfaces give pitch in the order of least roll
+ * lost per pitch gained, a fractional knapsack). */
+#ifndef HQKIT_SIZING_H
+#define HQKIT_SIZING_H
+
+#include "hqkit/core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HQ_SIZING_MAX_SURFACES 4
+#define HQ_SIZING_NAXES 2      /* a region serves at most two axes (pitch and roll, or yaw) */
+
+/* A region's candidates at its sizing cases. */
+typedef struct {
+  int nstrip, nhinge, ncase, naxes;  /* naxes 1 (yaw) or 2 (pitch, roll) */
+  const double *area;       /* [h * nstrip + s], m^2 (both sides) */
+  const double *power;      /* [((c * nhinge + h) * nstrip + s) * naxes + axis], per rad, signed */
+  const double *need;       /* [c * naxes + axis]: the moment coefficient each axis must give, >= 0 */
+  const double *limit;      /* [c]: the deflection limit, rad, > 0 */
+} hq_sizing_problem;
+
+/* Function sets of a surface: bit a set when it serves axis a (1: the first axis, 2: the
+ * second, 3: both, as an elevon). */
+typedef struct {
+  int s0, s1;               /* parts s0..s1, inclusive */
+  int hinge;
+  unsigned axes;
+} hq_sizing_surface;
+
+typedef struct {
+  int nsurf;
+  hq_sizing_surface surf[HQ_SIZING_MAX_SURFACES];
+  double area;              /* m^2 */
+  double margin;            /* the worst case's unused fraction of the limit, 1 - t (t: the
+                               smallest scale of every limit with which that case is met) */
+  int critical_case;        /* the case with the least margin */
+} hq_sizing_layout;
+
+/* Check the problem's shape and numbers (finite, needs >= 0, limits > 0). HQ_EUSAGE naming the
+ * first bad entry. */
+hq_status hq_sizing_problem_check(const hq_sizing_problem *p, hq_diag *d);
+
+/* A surface's power on axis a at case c (signed sum of its parts'). */
+double hq_sizing_surface_power(const hq_sizing_problem *p, const hq_sizing_surface *s, int c, int a);
+double hq_sizing_surface_area(const hq_sizing_problem *p, const hq_sizing_surface *s);
+
+/* Whether the layout meets case c with every surface's limit scaled by t (1: the case's). */
+int hq_sizing_case_met(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t);
+/* The smallest scale t in (0, 1] of the limits with which case c is met (bisection to 1e-12),
+ * or INFINITY when it is not met at t = 1. */
+double hq_sizing_case_scale(const hq_sizing_problem *p, const hq_sizing_layout *l, int c);
+/* Fill l->area, l->margin, l->critical_case; returns 1 when every case is met. */
+int hq_sizing_evaluate(const hq_sizing_problem *p, hq_sizing_layout *l);
+
+typedef struct {
+  int max_surfaces;         /* surfaces per region, 1..HQ_SIZING_MAX_SURFACES; 3 */
+  double min_margin;        /* every case met with its limits scaled by 1 - min_margin; 0 */
+  unsigned allowed_axes;    /* bit mask of the axis sets a surface may serve (bit k: set k); all */
+} hq_sizing_options;
+
+void hq_sizing_options_default(hq_sizing_options *o);
+
+typedef struct {
+  long nodes;               /* branch-and-bound nodes visited */
+  int found;                /* 0: no layout meets every case (see hq_sizing_unmet) */
+} hq_sizing_stats;
+
+/* The layout of least area that meets every case with the margin asked, exactly (branch and
+ * bound over the surfaces from the tip inboard: a surface is a run, a hinge and an axis set;
+ * a branch is cut when its area reaches the best's, or when even every remaining part at its
+ * most powerful hinge, serving every axis at full travel, could not meet a case). Ties go to
+ * the layout found first in the search order (outboard runs, then lower hinge index, then axis
+ * set), so the answer is deterministic. HQ_EUSAGE for a bad problem or options. */
+hq_status hq_sizing_optimal(const hq_sizing_problem *p, const hq_sizing_options *o, hq_sizing_layout *best,
+                            hq_sizing_stats *st, hq_diag *d);
+
+/* The first case (and axis) that no layout can meet: every part at its most powerful hinge
+ * serving that axis alone at full travel falls short; -1 when none is. */
+int hq_sizing_unmet(const hq_sizing_problem *p, int *axis);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

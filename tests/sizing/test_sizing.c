@@ -1,0 +1,189 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The sizing optimiser against exhaustive enumeration: on 400 random problems (1 to 8 parts, 1 to
+ * 4 hinges, 1 to 4 cases, one or two axes, powers of mixed sign near the region's ends, needs a
+ * random fraction of what the region can give), the branch and bound's area equals the least
+ * area over every layout of up to three surfaces, each layout judged by a feasibility test
+ * written here by another route (the linear programme's vertices: every shared surface at no
+ * pitch, all pitch, or the one fractional surface that closes the pitch need), to 1e-12. Also:
+ * the margin asked is kept; a need no layout can meet is named; bad problems are refused. */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "check.h"
+#include "hqkit/sizing.h"
+
+#define MAXS 8
+#define MAXH 4
+#define MAXC 4
+
+static uint64_t rng = 0x9E3779B97F4A7C15ull;
+static double uniform(void)
+{
+  rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
+  return (double)(rng >> 11) / 9007199254740992.0;
+}
+
+typedef struct {
+  hq_sizing_problem p;
+  double area[MAXH * MAXS], power[MAXC * MAXH * MAXS * 2], need[MAXC * 2], limit[MAXC];
+} problem;
+
+static void make(problem *q)
+{
+  hq_sizing_problem *p = &q->p;
+  p->nstrip = 1 + (int)(uniform() * MAXS);
+  p->nhinge = 1 + (int)(uniform() * MAXH);
+  p->ncase = 1 + (int)(uniform() * MAXC);
+  p->naxes = uniform() < 0.3 ? 1 : 2;
+  for (int h = 0; h < p->nhinge; h++)
+    for (int s = 0; s < p->nstrip; s++) q->area[h * p->nstrip + s] = (0.5 + uniform()) * (1 + h);
+  for (int c = 0; c < p->ncase; c++) {
+    q->limit[c] = (10 + 20 * uniform()) * M_PI / 180;
+    double total[2] = {0, 0};
+    for (int h = 0; h < p->nhinge; h++)
+      for (int s = 0; s < p->nstrip; s++)
+        for (int a = 0; a < p->naxes; a++) {
+          /* pitch weak near the root; an opposite sign now and then */
+          double w = a == 0 ? (double)(s + 1) / p->nstrip : 1.0;
+          double v = (1 + h) * w * (0.2 + uniform()) * (uniform() < 0.1 ? -0.3 : 1);
+          q->power[((c * p->nhinge + h) * p->nstrip + s) * p->naxes + a] = v;
+          if (h == p->nhinge - 1) total[a] += fabs(v);
+        }
+    for (int a = 0; a < p->naxes; a++) q->need[c * p->naxes + a] = uniform() * 0.6 * total[a] * q->limit[c];
+  }
+  p->area = q->area, p->power = q->power, p->need = q->need, p->limit = q->limit;
+}
+
+/* the feasibility of case c by the programme's vertices */
+static int met_by_vertices(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t)
+{
+  double L = t * p->limit[c], pit = 0, rol = 0, sp[4], sr[4];
+  int ns = 0;
+  for (int j = 0; j < l->nsurf; j++) {
+    double a0 = fabs(hq_sizing_surface_power(p, &l->surf[j], c, 0));
+    double a1 = p->naxes > 1 ? fabs(hq_sizing_surface_power(p, &l->surf[j], c, 1)) : 0;
+    if (l->surf[j].axes == 1) pit += a0 * L;
+    else if (l->surf[j].axes == 2) rol += a1 * L;
+    else sp[ns] = a0, sr[ns] = a1, ns++;
+  }
+  const double *need = &p->need[c * p->naxes];
+  const double eps = 1e-12;
+  if (p->naxes == 1) return pit >= need[0] * (1 - eps);
+  int combos = 1;
+  for (int k = 0; k < ns; k++) combos *= 2;
+  for (int m = 0; m < combos; m++)      /* each shared surface all pitch (bit set) or all roll */
+    for (int f = -1; f < ns; f++) {     /* and at most one fractional */
+      double P = pit, R = rol;
+      for (int k = 0; k < ns; k++)
+        if (k != f) { if (m >> k & 1) P += sp[k] * L; else R += sr[k] * L; }
+      if (f >= 0) {
+        double rest = need[0] - P;
+        double a = sp[f] > 0 ? fmin(L, fmax(0, rest / sp[f])) : 0;
+        P += sp[f] * a, R += sr[f] * (L - a);
+      }
+      if (P >= need[0] * (1 - eps) && R >= need[1] * (1 - eps)) return 1;
+    }
+  return 0;
+}
+
+static int layout_met(const hq_sizing_problem *p, const hq_sizing_layout *l, double t)
+{
+  for (int c = 0; c < p->ncase; c++)
+    if (!met_by_vertices(p, l, c, t)) return 0;
+  return 1;
+}
+
+/* every layout of up to three surfaces (disjoint runs from the tip inboard, each with every
+ * hinge and axis set): the least area that meets every case */
+static void enumerate(const hq_sizing_problem *p, double t, hq_sizing_layout *l, int top, double *best, long *count)
+{
+  (*count)++;
+  double area = 0;
+  for (int k = 0; k < l->nsurf; k++) area += hq_sizing_surface_area(p, &l->surf[k]);
+  if (area < *best && layout_met(p, l, t)) *best = area;
+  if (l->nsurf == 3) return;
+  int sets = p->naxes == 1 ? 1 : 3;
+  for (int s1 = top; s1 >= 0; s1--)
+    for (int s0 = s1; s0 >= 0; s0--)
+      for (int h = 0; h < p->nhinge; h++)
+        for (int ax = 1; ax <= sets; ax++) {
+          l->surf[l->nsurf++] = (hq_sizing_surface){s0, s1, h, (unsigned)ax};
+          enumerate(p, t, l, s0 - 1, best, count);
+          l->nsurf--;
+        }
+}
+
+static double exhaustive(const hq_sizing_problem *p, double t, long *count)
+{
+  double best = INFINITY;
+  hq_sizing_layout l;
+  memset(&l, 0, sizeof l);
+  enumerate(p, t, &l, p->nstrip - 1, &best, count);
+  return best;
+}
+
+static void test_against_enumeration(void)
+{
+  int agree = 0, none = 0;
+  long layouts = 0, nodes = 0;
+  for (int trial = 0; trial < 400; trial++) {
+    problem q;
+    make(&q);
+    hq_sizing_options o;
+    hq_sizing_options_default(&o);
+    o.min_margin = trial % 4 == 0 ? 0.1 : 0;
+    hq_sizing_layout best;
+    hq_sizing_stats st;
+    hq_diag d;
+    CHECK(hq_sizing_optimal(&q.p, &o, &best, &st, &d) == HQ_OK);
+    double ex = exhaustive(&q.p, 1 - o.min_margin, &layouts);
+    nodes += st.nodes;
+    if (!st.found) {
+      CHECK(isinf(ex));
+      none++;
+      continue;
+    }
+    CHECK_REL(best.area, ex, 1e-12, 0);
+    CHECK(layout_met(&q.p, &best, 1 - o.min_margin));
+    CHECK(best.margin >= o.min_margin - 1e-9);
+    agree += fabs(best.area - ex) <= 1e-12 * ex;
+  }
+  printf("optimal = exhaustive in %d of %d problems with a layout (%d with none); %ld layouts enumerated, %ld "
+         "branch-and-bound nodes\n", agree, 400 - none, none, layouts, nodes);
+  CHECK(agree == 400 - none && none < 100);
+}
+
+static void test_unmet_and_bad(void)
+{
+  problem q;
+  make(&q);
+  q.need[0] = 1e9;   /* no region gives that */
+  int axis = -1;
+  CHECK(hq_sizing_unmet(&q.p, &axis) == 0 && axis == 0);
+  hq_sizing_layout best;
+  hq_sizing_stats st;
+  hq_diag d;
+  CHECK(hq_sizing_optimal(&q.p, NULL, &best, &st, &d) == HQ_OK && !st.found && best.nsurf == 0);
+  q.limit[0] = 0;
+  CHECK(hq_sizing_optimal(&q.p, NULL, &best, &st, &d) == HQ_EUSAGE);
+  CHECK(strstr(d.message, "deflection limit") != NULL);
+  make(&q);
+  q.need[0] = NAN;
+  CHECK(hq_sizing_optimal(&q.p, NULL, &best, &st, &d) == HQ_EUSAGE);
+  make(&q);
+  q.area[0] = -1;
+  CHECK(hq_sizing_optimal(&q.p, NULL, &best, &st, &d) == HQ_EUSAGE && strstr(d.message, "area") != NULL);
+  make(&q);
+  hq_sizing_options o;
+  hq_sizing_options_default(&o);
+  o.max_surfaces = 0;
+  CHECK(hq_sizing_optimal(&q.p, &o, &best, &st, &d) == HQ_EUSAGE);
+}
+
+int main(void)
+{
+  test_against_enumeration();
+  test_unmet_and_bad();
+  CHECK_DONE();
+}
