@@ -23,6 +23,7 @@
 #define HQKIT_SIZING_H
 
 #include "hqkit/core.h"
+#include "hqkit/vlm/lattice.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -98,6 +99,25 @@ hq_status hq_sizing_optimal(const hq_sizing_problem *p, const hq_sizing_options 
 /* The first case (and axis) that no layout can meet: every part at its most powerful hinge
  * serving that axis alone at full travel falls short; -1 when none is. */
 int hq_sizing_unmet(const hq_sizing_problem *p, int *axis);
+
+/* ---- candidates from the lattice ---- */
+
+typedef struct {
+  double alpha, mach;       /* the sizing case's trim angle of attack (rad) and Mach number */
+  double factor;            /* the dataset's calibration of the region's control derivatives at the
+                               case (a RANS/VLM effectiveness factor k(alpha, M)); 1: the plain lattice */
+} hq_sizing_condition;
+
+/* A region's part areas (hq_vlm_region_areas, [h * nstrip + s]) and powers at each case
+ * ([((c * nhinge + h) * nstrip + s) * naxes + a], per rad, the lattice's derivatives times the
+ * case's factor): for naxes 2, the pitching moment Cm of the part with its image moved alike and
+ * the body rolling moment Cl with the image moved opposite (the region's own sgndup is not used);
+ * for naxes 1, the body yawing moment Cn with the region's sgndup (a winglet's rudders). One
+ * lattice per run of cases at the same Mach (Prandtl-Glauert); the geometry's own Mach is not
+ * used. Errors: the lattice's (a bad region: HQ_EINPUT), HQ_EUSAGE for a bad case. */
+hq_status hq_sizing_candidates_from_lattice(const hq_avl *g, const hq_vlm_options *o, const hq_vlm_region *rg, int naxes,
+                                            int ncase, const hq_sizing_condition *cases, double *area, double *power,
+                                            hq_diag *d);
 
 #ifdef __cplusplus
 }

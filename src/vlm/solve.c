@@ -566,11 +566,10 @@ hq_status hq_vlm_solve(hq_vlm *v, const hq_vlm_cond *c, hq_vlm_result *r, hq_dia
 
 /* ---- candidate surfaces ------------------------------------------------------------------ */
 
-hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
-                               double *out, int *lattice_strips, hq_diag *d)
+/* The region's checks; part[s] the part of lattice strip s by its centre (-1: outside, or an
+ * image the region does not move); count[p] (may be NULL) the part's strips, images excluded. */
+static hq_status region_parts(const hq_vlm *v, const hq_vlm_region *rg, int *part, int *count, hq_diag *d)
 {
-  hq_status st = check_cond(v, c, d);
-  if (st) return st;
   if (rg->nstrip < 1 || rg->nhinge < 1 || !(rg->eta0 >= 0 && rg->eta1 <= 1 && rg->eta0 < rg->eta1))
     return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0,
                        "candidate region needs nstrip >= 1, nhinge >= 1 and 0 <= eta0 < eta1 <= 1");
@@ -581,20 +580,10 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
   int found = 0;
   for (int s = 0; s < v->ns; s++) found |= v->s[s].surface == rg->surface;
   if (!found) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "candidate region: no surface %d", rg->surface);
-  /* part of each lattice strip (-1: outside the region), by its centre */
-  int N = v->nv, ns = v->ns, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh;
-  int *part = malloc((size_t)ns * sizeof *part);
-  double *rhs = malloc((size_t)N * ncol * sizeof *rhs);
-  if (!part || !rhs) {
-    free(part);
-    free(rhs);
-    return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
-  }
-  int *count = lattice_strips;
-  int local[64];
+  int np = rg->nstrip, local[64];
   if (!count && np <= 64) count = local;
   for (int p = 0; count && p < np; p++) count[p] = 0;
-  for (int s = 0; s < ns; s++) {
+  for (int s = 0; s < v->ns; s++) {
     const hq_vlm_strip_geom *S = &v->s[s];
     part[s] = -1;
     if (S->surface != rg->surface || (S->dup && rg->sgndup == 0)) continue;
@@ -604,13 +593,47 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
     if (count && !S->dup) count[part[s]]++;
   }
   for (int p = 0; count && p < np; p++)
-    if (count[p] == 0) {
-      free(part);
-      free(rhs);
+    if (count[p] == 0)
       return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0,
                          "candidate region: part %d of %d holds no lattice strip; refine the lattice "
                          "or use fewer parts", p + 1, np);
-    }
+  return HQ_OK;
+}
+
+hq_status hq_vlm_region_areas(const hq_vlm *v, const hq_vlm_region *rg, double *area, hq_diag *d)
+{
+  int *part = malloc((size_t)v->ns * sizeof *part);
+  if (!part) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  hq_status st = region_parts(v, rg, part, NULL, d);
+  for (int i = 0; !st && i < rg->nstrip * rg->nhinge; i++) area[i] = 0;
+  for (int s = 0; !st && s < v->ns; s++) {
+    if (part[s] < 0) continue;
+    const hq_vlm_strip_geom *S = &v->s[s];
+    for (int h = 0; h < rg->nhinge; h++) /* the chord aft of the hinge, trapezoidal over the strip */
+      area[h * rg->nstrip + part[s]] += 0.5 * (S->c_l + S->c_r) * (1 - rg->xhinge[h]) * S->width;
+  }
+  free(part);
+  return st;
+}
+
+hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
+                               double *out, int *lattice_strips, hq_diag *d)
+{
+  hq_status st = check_cond(v, c, d);
+  if (st) return st;
+  int N = v->nv, ns = v->ns, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh;
+  int *part = malloc((size_t)ns * sizeof *part);
+  double *rhs = malloc((size_t)N * ncol * sizeof *rhs);
+  if (!part || !rhs) {
+    free(part);
+    free(rhs);
+    return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  }
+  if ((st = region_parts(v, rg, part, lattice_strips, d))) {
+    free(part);
+    free(rhs);
+    return st;
+  }
   frame f;
   base_state(v, c, &f);
   memset(rhs, 0, (size_t)N * ncol * sizeof *rhs);

@@ -5,13 +5,21 @@
  * area over every layout of up to three surfaces, each layout judged by a feasibility test
  * written here by another route (the linear programme's vertices: every shared surface at no
  * pitch, all pitch, or the one fractional surface that closes the pitch need), to 1e-12. Also:
- * the margin asked is kept; a need no layout can meet is named; bad problems are refused. */
+ * the margin asked is kept; a need no layout can meet is named; bad problems are refused.
+ * On the Flying-V's lattice (models/flying-v/flying-v.avl): a one-part region over the model's
+ * elevon (y 21.5 .. 30.5 m, x/c 0.75, section edges) has the planform area aft of the hinge from
+ * the file's sections (trapezoids) and the lattice's own elevon Cm derivative (two routes, to
+ * 1e-12), and no rolling moment; the same region moved antisymmetrically no pitching moment; the
+ * method's discretisation (8 parts of 2.8 % b from the tip, hinges x/c 0.95, 0.85, 0.75, 0.65)
+ * at four cases, needs a fraction of what the region gives, sized by branch and bound equals
+ * the exhaustive enumeration. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "check.h"
 #include "hqkit/sizing.h"
+#include "hqkit/vlm.h"
 
 #define MAXS 8
 #define MAXH 4
@@ -181,8 +189,96 @@ static void test_unmet_and_bad(void)
   CHECK(hq_sizing_optimal(&q.p, &o, &best, &st, &d) == HQ_EUSAGE);
 }
 
+/* the planform area aft of x/c xh between y0 and y1 of the Flying-V's outer wing sections */
+static double planform_aft(double y0, double y1, double xh)
+{
+  static const double y[] = {15.0, 21.5, 27.25, 30.5, 32.0}, c[] = {18.0, 13.0294, 8.6324, 6.1471, 5.0};
+  double a = 0;
+  for (int k = 0; k < 4; k++) {
+    double lo = fmax(y0, y[k]), hi = fmin(y1, y[k + 1]);
+    if (hi <= lo) continue;
+    double cl = c[k] + (c[k + 1] - c[k]) * (lo - y[k]) / (y[k + 1] - y[k]);
+    double ch = c[k] + (c[k + 1] - c[k]) * (hi - y[k]) / (y[k + 1] - y[k]);
+    a += 0.5 * (cl + ch) * (hi - lo);
+  }
+  return 2 * (1 - xh) * a;   /* both sides */
+}
+
+static void test_flying_v(void)
+{
+  hq_avl *g = NULL;
+  hq_diag d;
+  if (hq_avl_read("models/flying-v/flying-v.avl", &g, &d)) { fprintf(stderr, "%s\n", d.message); CHECK(0); return; }
+  const double tip = 32.0, b = 65.0;
+  /* two routes: the model's elevon as one part */
+  double x75 = 0.75;
+  hq_vlm_region el = {0, 21.5 / tip, 30.5 / tip, 1, 1, &x75, 1.0};
+  hq_sizing_condition c1 = {6 * M_PI / 180, 0.3, 1.0};
+  double area1, pw[2];
+  CHECK(hq_sizing_candidates_from_lattice(g, NULL, &el, 2, 1, &c1, &area1, pw, &d) == HQ_OK);
+  hq_vlm_options vo;
+  hq_vlm_options_default(&vo);
+  vo.mach = 0.3;
+  hq_vlm *v = NULL;
+  hq_vlm_result *r = NULL;
+  CHECK(hq_vlm_alloc(g, &vo, &v, &d) == HQ_OK && hq_vlm_result_alloc(v, &r, &d) == HQ_OK);
+  if (v && r) {
+    hq_vlm_cond cond;
+    hq_vlm_cond_init(v, &cond, c1.alpha);
+    CHECK(hq_vlm_solve(v, &cond, r, &d) == HQ_OK);
+    int j = HQ_VLM_D_NBASE + hq_avl_control_index(g, "elevon");
+    double cm = r->dc[j * HQ_VLM_NCOEF + HQ_VLM_CM], cl = r->dc[j * HQ_VLM_NCOEF + HQ_VLM_CROLL_B];
+    printf("elevon as one part: Cm %.10f per rad (the lattice's elevon %.10f), Cl antisymmetric %.6f; area %.4f m^2\n",
+           pw[0], cm, pw[1], area1);
+    CHECK_REL(pw[0], cm, 1e-12, 1e-15);
+    CHECK(fabs(cl) < 1e-12 && fabs(pw[1]) > 0.01 * fabs(pw[0]));
+    CHECK_REL(area1, planform_aft(21.5, 30.5, 0.75), 1e-12, 0);
+  }
+  hq_vlm_result_free(r);
+  hq_vlm_free(v);
+
+  /* the method's discretisation */
+  static const double xh[4] = {0.95, 0.85, 0.75, 0.65};
+  double y0 = tip - 8 * 0.028 * b;
+  hq_vlm_region rg = {0, y0 / tip, 1.0, 8, 4, xh, 1.0};
+  static const hq_sizing_condition cases[4] = {
+    {12 * M_PI / 180, 0.2, 1.0}, {8 * M_PI / 180, 0.3, 1.0}, {4 * M_PI / 180, 0.6, 1.0}, {2.5 * M_PI / 180, 0.85, 1.0}};
+  static double area[32], power[4 * 32 * 2], need[8], limit[4];
+  CHECK(hq_sizing_candidates_from_lattice(g, NULL, &rg, 2, 4, cases, area, power, &d) == HQ_OK);
+  /* the region is made of whole lattice strips (by their centres), so its edge at y0 is the
+   * nearest strip edge: within a strip's width (under 1 m here) of the planform from y0 */
+  double total = 0;
+  for (int s = 0; s < 8; s++) total += area[2 * 8 + s];
+  double planform = planform_aft(y0, tip, 0.75), strip = planform_aft(y0 - 0.5, y0 + 0.5, 0.75);
+  printf("the method's region y %.2f .. %.2f m: area aft of x/c 0.75 %.4f m^2 (the planform from y %.2f %.4f, a "
+         "metre of span %.4f)\n", y0, tip, total, y0, planform, strip);
+  CHECK(fabs(total - planform) < strip);
+  for (int c = 0; c < 4; c++) {
+    limit[c] = 25 * M_PI / 180;
+    double sum[2] = {0, 0};
+    for (int s = 0; s < 8; s++)
+      for (int a = 0; a < 2; a++) sum[a] += fabs(power[((c * 4 + 3) * 8 + s) * 2 + a]);
+    need[c * 2 + 0] = (0.15 + 0.1 * c) * sum[0] * limit[c];   /* pitch: more at speed, say */
+    need[c * 2 + 1] = (0.45 - 0.1 * c) * sum[1] * limit[c];   /* roll: more at low speed */
+  }
+  hq_sizing_problem p = {8, 4, 4, 2, area, power, need, limit};
+  hq_sizing_layout best;
+  hq_sizing_stats st;
+  CHECK(hq_sizing_optimal(&p, NULL, &best, &st, &d) == HQ_OK && st.found);
+  long count = 0;
+  double ex = exhaustive(&p, 1.0, &count);
+  printf("the method's discretisation: least area %.4f m^2 by branch and bound (%ld nodes), %.4f m^2 by enumerating %ld "
+         "layouts; margin %.4f at case %d\n", best.area, st.nodes, ex, count, best.margin, best.critical_case + 1);
+  for (int k = 0; k < best.nsurf; k++)
+    printf("  surface %d: parts %d..%d, hinge x/c %.2f, axes %s\n", k + 1, best.surf[k].s0 + 1, best.surf[k].s1 + 1,
+           xh[best.surf[k].hinge], best.surf[k].axes == 3 ? "pitch+roll" : best.surf[k].axes == 1 ? "pitch" : "roll");
+  CHECK_REL(best.area, ex, 1e-12, 0);
+  hq_avl_free(g);
+}
+
 int main(void)
 {
+  test_flying_v();
   test_against_enumeration();
   test_unmet_and_bad();
   CHECK_DONE();

@@ -142,6 +142,10 @@ typedef struct {
 hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
                                double *out, int *lattice_strips, hq_diag *d);
 
+/* area[h * nstrip + s]: the planform area of part s aft of hinge h (chord times (1 - x/c) over
+ * each lattice strip's y-z width), the moved image included. Errors as hq_vlm_region_derivs. */
+hq_status hq_vlm_region_areas(const hq_vlm *v, const hq_vlm_region *rg, double *area, hq_diag *d);
+
 /* Column of the candidate made of parts s0..s1 (inclusive) at hinge h, from the parts'. */
 void hq_vlm_candidate(const hq_vlm_region *rg, const double *parts, int s0, int s1, int h,
                       double col[HQ_VLM_NCOEF]);
