@@ -9,7 +9,8 @@
  * On the Flying-V's lattice (models/flying-v/flying-v.avl): a one-part region over the model's
  * elevon (y 21.5 .. 30.5 m, x/c 0.75, section edges) has the planform area aft of the hinge from
  * the file's sections (trapezoids) and the lattice's own elevon Cm derivative (two routes, to
- * 1e-12), and no rolling moment; the same region moved antisymmetrically no pitching moment; the
+ * 1e-12) (the file's elevon moves alike on both sides: no rolling moment; the region moved
+ * opposite has one); the
  * method's discretisation (8 parts of 2.8 % b from the tip, hinges x/c 0.95, 0.85, 0.75, 0.65)
  * at four cases, needs a fraction of what the region gives, sized by branch and bound equals
  * the exhaustive enumeration. */
