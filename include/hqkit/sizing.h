@@ -78,21 +78,26 @@ typedef struct {
   int max_surfaces;         /* surfaces per region, 1..HQ_SIZING_MAX_SURFACES; 3 */
   double min_margin;        /* every case met with its limits scaled by 1 - min_margin; 0 */
   unsigned allowed_axes;    /* bit mask of the axis sets a surface may serve (bit k: set k); all */
+  long max_nodes;           /* stop the search after this many nodes (0: none): the best layout found
+                               so far, not proven least (hq_sizing_stats.complete 0) */
 } hq_sizing_options;
 
 void hq_sizing_options_default(hq_sizing_options *o);
 
 typedef struct {
   long nodes;               /* branch-and-bound nodes visited */
-  int found;                /* 0: no layout meets every case (see hq_sizing_unmet) */
+  int found;                /* 0: no layout meets every case (see hq_sizing_unmet), or none found
+                               within max_nodes */
+  int complete;             /* 1: the search ran to the end (the layout is the least); 0: stopped at
+                               max_nodes */
 } hq_sizing_stats;
 
 /* The layout of least area that meets every case with the margin asked, exactly (branch and
  * bound over the surfaces from the tip inboard: a surface is a run, a hinge and an axis set;
  * a branch is cut when its area reaches the best's, or when even every remaining part at its
  * most powerful hinge, serving every axis at full travel, could not meet a case). Ties go to
- * the layout found first in the search order (outboard runs, then lower hinge index, then axis
- * set), so the answer is deterministic. HQ_EUSAGE for a bad problem or options. */
+ * the layout found first in the search order (fewer surfaces, then outboard runs, then lower
+ * hinge index, then axis set), so the answer is deterministic. HQ_EUSAGE for a bad problem or options. */
 hq_status hq_sizing_optimal(const hq_sizing_problem *p, const hq_sizing_options *o, hq_sizing_layout *best,
                             hq_sizing_stats *st, hq_diag *d);
 

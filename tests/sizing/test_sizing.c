@@ -274,6 +274,14 @@ static void test_flying_v(void)
     printf("  surface %d: parts %d..%d, hinge x/c %.2f, axes %s\n", k + 1, best.surf[k].s0 + 1, best.surf[k].s1 + 1,
            xh[best.surf[k].hinge], best.surf[k].axes == 3 ? "pitch+roll" : best.surf[k].axes == 1 ? "pitch" : "roll");
   CHECK_REL(best.area, ex, 1e-12, 0);
+  CHECK(st.complete);
+  /* stopped early: a layout that meets every case, or none, and the search says it stopped */
+  hq_sizing_options o;
+  hq_sizing_options_default(&o);
+  o.max_nodes = 1000;
+  hq_sizing_layout early;
+  CHECK(hq_sizing_optimal(&p, &o, &early, &st, &d) == HQ_OK && !st.complete && st.nodes == 1000);
+  if (st.found) CHECK(early.area >= best.area && layout_met(&p, &early, 1.0));
   hq_avl_free(g);
 }
 
