@@ -101,6 +101,17 @@ typedef struct {
 hq_status hq_sizing_optimal(const hq_sizing_problem *p, const hq_sizing_options *o, hq_sizing_layout *best,
                             hq_sizing_stats *st, hq_diag *d);
 
+/* The method's sequential procedure (spec/method.md section 8), for a two-axis region (pitch,
+ * roll): the aileron from the tip inboard, at the hinge and inboard edge of least area with which
+ * roll_limit (the method's 15 deg) of travel meets every case's roll need; it is also the
+ * elevator (an elevon, axes 3). Where the elevon alone does not meet every case within the full
+ * limits (trim and pull-up with the roll), a pure elevator (axes 1) inboard of it at the same
+ * hinge (the same chord ratio at the interface), as short as meets them. *found 0 when no
+ * aileron meets the roll needs or no elevator completes the pitch: the layout is then empty.
+ * HQ_EUSAGE for a bad problem, one axis, or a roll_limit not in (0, every case's limit]. */
+hq_status hq_sizing_sequential(const hq_sizing_problem *p, double roll_limit, hq_sizing_layout *l, int *found,
+                               hq_diag *d);
+
 /* The first case (and axis) that no layout can meet: every part at its most powerful hinge
  * serving that axis alone at full travel falls short; -1 when none is. */
 int hq_sizing_unmet(const hq_sizing_problem *p, int *axis);

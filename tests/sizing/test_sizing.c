@@ -134,7 +134,7 @@ static double exhaustive(const hq_sizing_problem *p, double t, long *count)
 
 static void test_against_enumeration(void)
 {
-  int agree = 0, none = 0;
+  int agree = 0, none = 0, nseq = 0, smaller = 0;
   long layouts = 0, nodes = 0;
   for (int trial = 0; trial < 400; trial++) {
     problem q;
@@ -155,12 +155,25 @@ static void test_against_enumeration(void)
     }
     CHECK_REL(best.area, ex, 1e-12, 0);
     CHECK(layout_met(&q.p, &best, 1 - o.min_margin));
+    if (q.p.naxes == 2 && o.min_margin == 0) { /* never larger than the method's sequential layout */
+      hq_sizing_layout seq;
+      int found;
+      double lim = q.limit[0];
+      for (int c = 1; c < q.p.ncase; c++) lim = fmin(lim, q.limit[c]);
+      CHECK(hq_sizing_sequential(&q.p, 0.6 * lim, &seq, &found, &d) == HQ_OK);
+      if (found) {
+        CHECK(layout_met(&q.p, &seq, 1.0) && best.area <= seq.area * (1 + 1e-12));
+        nseq++;
+        if (best.area < seq.area * (1 - 1e-9)) smaller++;
+      }
+    }
     CHECK(best.margin >= o.min_margin - 1e-9);
     agree += fabs(best.area - ex) <= 1e-12 * ex;
   }
   printf("optimal = exhaustive in %d of %d problems with a layout (%d with none); %ld layouts enumerated, %ld "
          "branch-and-bound nodes\n", agree, 400 - none, none, layouts, nodes);
-  CHECK(agree == 400 - none && none < 100);
+  printf("the method's sequential layout found in %d two-axis problems; the optimal one smaller in %d\n", nseq, smaller);
+  CHECK(agree == 400 - none && none < 100 && nseq > 50);
 }
 
 static void test_unmet_and_bad(void)
@@ -275,6 +288,17 @@ static void test_flying_v(void)
            xh[best.surf[k].hinge], best.surf[k].axes == 3 ? "pitch+roll" : best.surf[k].axes == 1 ? "pitch" : "roll");
   CHECK_REL(best.area, ex, 1e-12, 0);
   CHECK(st.complete);
+  hq_sizing_layout seq;
+  int found = 0;
+  CHECK(hq_sizing_sequential(&p, 15 * M_PI / 180, &seq, &found, &d) == HQ_OK);
+  if (found) {
+    printf("the method's sequential procedure (aileron for 15 deg): area %.4f m^2, the optimal layout %.1f %% less\n",
+           seq.area, 100 * (1 - best.area / seq.area));
+    for (int k = 0; k < seq.nsurf; k++)
+      printf("  surface %d: parts %d..%d, hinge x/c %.2f, axes %s\n", k + 1, seq.surf[k].s0 + 1, seq.surf[k].s1 + 1,
+             xh[seq.surf[k].hinge], seq.surf[k].axes == 3 ? "pitch+roll" : "pitch");
+    CHECK(layout_met(&p, &seq, 1.0) && best.area <= seq.area);
+  }
   /* stopped early: a layout that meets every case, or none, and the search says it stopped */
   hq_sizing_options o;
   hq_sizing_options_default(&o);
