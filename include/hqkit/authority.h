@@ -2,8 +2,11 @@
 /* The minimum control authority a manoeuvre needs (spec/method.md sections 1 and 8): the
  * smallest factor k on a control's effectiveness (hq_aircraft_set_effectiveness on every
  * effector it names) with which the manoeuvre is still met, each try trimmed anew at the target
- * and flown from that trim. Method: the nominal data first (k = 1); met there, k = 0 is tried
- * (met without the control: it is not needed) and the smallest k is bisected in [0, 1]; not met
+ * and flown from that trim. Method: the nominal data first (k = 1); met there, a first bracket is
+ * sought near the factor at which the control would just reach its stop in that run (its largest
+ * deflection over the stop, were the need inversely proportional to k), by steps of 3, 6, 12 % ...
+ * down while met and up while not, then k = 0 is tried if nothing below was found not met (met
+ * without the control: it is not needed), and the smallest k is bisected in the bracket; not met
  * there, k doubles up to k_max and is bisected in the first bracket that meets it; not met at
  * k_max: not met at any factor, with the reason of the last try (another surface saturates, a
  * departure, no trim). It assumes what the method does: more authority never makes a manoeuvre

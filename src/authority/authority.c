@@ -55,6 +55,8 @@ typedef struct {
   hq_authority_result *r;
   hq_trim_result trim;        /* the try's trim */
   hq_manoeuvre_result run;
+  hq_manoeuvre_result best;   /* the run at the smallest factor met so far, and its derivatives */
+  double best_derivative[3];
 } search;
 
 static hq_status try_factor(search *s, double k, int *met, char *why, size_t n, hq_diag *d)
@@ -111,6 +113,21 @@ static void derivatives(const search *s, double k, double out[3])
   for (int i = 0; i < 3; i++) out[i] = k * (up.coeff[HQ_CL_ROLL + i] - down.coeff[HQ_CL_ROLL + i]) / (2 * h);
 }
 
+/* The factor at which the control's largest deflection in the current run would reach its stop,
+ * were the need inversely proportional to the factor (the run's factor is 1): the largest of its
+ * effectors' deflection over the stop on that side. */
+static double saturation_factor(const search *s)
+{
+  const hq_model *m = s->ac->model;
+  double g = 0;
+  for (int i = 0; i < s->r->neffectors; i++) {
+    const hq_effector *e = &m->effectors[s->r->effector[i]];
+    double v = s->run.max_deflection[s->r->effector[i]], stop = v > 0 ? e->max : -e->min;
+    if (stop > 0) g = fmax(g, fabs(v) / stop);
+  }
+  return g;
+}
+
 hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac, const hq_trim_target *t,
                               const hq_manoeuvre_settings *set, const char *control, const hq_authority_options *o,
                               hq_authority_result *r, hq_diag *d)
@@ -137,7 +154,38 @@ hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac,
     if (!s.set.sign[s.run.loop_holds[k]]) s.set.sign[s.run.loop_holds[k]] = s.run.loop_sign[k];
   if (met) {
     hi = 1.0;
-    if ((st = try_factor(&s, 0.0, &met, why, sizeof why, d))) return st;
+    s.best = s.run;
+    derivatives(&s, 1.0, s.best_derivative);
+    /* A first bracket near the factor at which the control would just reach its stop in this run
+     * (a steady need scales as 1 / k): steps of 3 %, 6 %, 12 % ... from there, down while met, up
+     * while not; then bisection as from [0, 1], with fewer tries. */
+    double g = saturation_factor(&s);
+    for (double k = g, w = 0.03; g > 0 && g < 0.95 && isnan(lo);) {
+      if ((st = try_factor(&s, k, &met, why, sizeof why, d))) return st;
+      if (!met) { /* not met at the guess: up from it to the first factor met (or the known one) */
+        lo = k;
+        for (double u = k * (1 + w); u < hi * (1 - o->tol); u *= 1 + (w *= 2)) {
+          if ((st = try_factor(&s, u, &met, why, sizeof why, d))) return st;
+          if (!met) { lo = u; continue; }
+          hi = u;
+          s.best = s.run;
+          derivatives(&s, u, s.best_derivative);
+          break;
+        }
+        met = 0;
+        break;
+      }
+      hi = k;
+      s.best = s.run;
+      derivatives(&s, k, s.best_derivative);
+      k *= 1 - w;
+      w *= 2;
+      if (w >= 1) break; /* so far down that the next try is without the control: below */
+    }
+    if (isnan(lo)) {
+      if ((st = try_factor(&s, 0.0, &met, why, sizeof why, d))) return st;
+      lo = 0.0;
+    }
     if (met) {
       r->verdict = HQ_AUTHORITY_NOT_NEEDED;
       r->k = 0;
@@ -145,13 +193,15 @@ hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac,
       derivatives(&s, 0, r->derivative);
       return HQ_OK;
     }
-    lo = 0.0;
   } else {
     lo = 1.0;
     for (double k = 2.0; isnan(hi); k = fmin(2 * k, o->k_max)) {
       if ((st = try_factor(&s, k, &met, why, sizeof why, d))) return st;
-      if (met) hi = k;
-      else lo = k;
+      if (met) {
+        hi = k;
+        s.best = s.run;
+        derivatives(&s, k, s.best_derivative);
+      } else lo = k;
       if (!met && k >= o->k_max) {
         r->verdict = HQ_AUTHORITY_NOT_MET;
         r->k_fail = k;
@@ -164,19 +214,19 @@ hq_status hq_authority_search(const hq_manoeuvre_type *T, const hq_aircraft *ac,
   while (hi - lo > o->tol * hi) {
     double k = 0.5 * (lo + hi);
     if ((st = try_factor(&s, k, &met, why, sizeof why, d))) return st;
-    if (met) hi = k;
-    else lo = k;
+    if (!met) { lo = k; continue; }
+    hi = k;
+    s.best = s.run;
+    derivatives(&s, k, s.best_derivative);
   }
-  /* the answer's own run, for its deflections and derivative */
-  if ((st = try_factor(&s, hi, &met, why, sizeof why, d))) return st;
   r->verdict = HQ_AUTHORITY_FOUND;
   r->k = hi;
   r->k_fail = lo;
-  r->at_k = s.run;
-  derivatives(&s, hi, r->derivative);
+  r->at_k = s.best;   /* the answer's own run, for its deflections and derivative */
+  memcpy(r->derivative, s.best_derivative, sizeof r->derivative);
   double big = 0;
   for (int i = 0; i < r->neffectors; i++)
-    if (fabs(s.run.max_deflection[r->effector[i]]) > fabs(big)) big = s.run.max_deflection[r->effector[i]];
+    if (fabs(r->at_k.max_deflection[r->effector[i]]) > fabs(big)) big = r->at_k.max_deflection[r->effector[i]];
   r->deflection = big;
   return HQ_OK;
 }
