@@ -9,6 +9,7 @@
 #include "hqkit/study/analysis.h"
 #include "hqkit/sim.h"
 #include "hqkit/io.h"
+#include "analysis_internal.h"
 
 /* The analysis file being read, with the model it names (for name look-ups). */
 typedef struct {
@@ -347,6 +348,8 @@ hq_analysis *hq_analysis_load(const char *path, hq_diag *d)
   hq_status s = HQ_OK;
   if (!a) { hq_ydoc_free(L.r.doc); hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); return NULL; }
   snprintf(a->path, sizeof a->path, "%s", path);
+  a->stall.start = NAN; /* stall_speed's defaults, also those of the manoeuvres' stall speeds without it */
+  a->stall.tolerance = 0.05;
   char dir[512];
   snprintf(dir, sizeof dir, "%s", path);
   char *slash = strrchr(dir, '/');
@@ -429,10 +432,14 @@ hq_analysis *hq_analysis_load(const char *path, hq_diag *d)
       if ((s = load_list_condition(&L, list->items[i], &c)) || (s = add_condition(a, &c, &L, list->items[i]))) goto fail;
     }
   }
+  /* after the conditions: a manoeuvre may name the conditions it is flown at */
+  if ((s = hq_analysis_read_manoeuvres(&L.r, a, hq_ynode_get(root, "manoeuvres"), hq_ynode_get(root, "manoeuvre_settings"))))
+    goto fail;
   {
     static const char *const keys[] = {"hqkit_analysis", "name", "description", "model", "output", "aircraft_class",
                                        "category", "datasets", "mass_cases", "cg_mac", "trim_inputs",
-                                       "dutch_roll_test", "stall_speed", "geometry", "grid", "conditions", NULL};
+                                       "dutch_roll_test", "stall_speed", "geometry", "grid", "conditions",
+                                       "manoeuvres", "manoeuvre_settings", NULL};
     if ((s = hq_ynode_check_keys(L.r.doc, root, "analysis file", keys, d))) goto fail;
   }
   hq_ydoc_free(L.r.doc);

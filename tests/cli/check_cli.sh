@@ -30,6 +30,8 @@ test -s "$tmp/lin.csv" && pass=$((pass+1)) || { fail=$((fail+1)); echo "FAIL: no
 expect 4 "" -- "$hq" linearize $F16 --tas 502ft/s --format csv --output /nonexistent-dir/lin.csv
 expect 2 "analysis_bad/unknown_key.yaml:9:3: error: unknown key 'colour'" -- "$hq" run tests/study/data/analysis_bad/unknown_key.yaml
 expect 4 "cannot open" -- "$hq" run "$tmp/none.yaml"
+expect 2 "manoeuvre_gain_unit.yaml:10:20: error: kp_bank: a gain needs its unit" -- "$hq" run tests/study/data/analysis_bad/manoeuvre_gain_unit.yaml
+expect 2 "manoeuvre_unknown.yaml:8:27: error: manoeuvres: no manoeuvre 'barrel-roll'" -- "$hq" run tests/study/data/analysis_bad/manoeuvre_unknown.yaml
 expect 1 "--threads takes" -- "$hq" run analyses/f16-envelope.yaml --threads 0
 expect 4 "" -- "$hq" regress "$tmp/none.json" "$tmp/none2.json"
 expect 5 "1 regression" -- "$hq" regress tests/study/data/regress_base.json tests/study/data/regress_moved.json

@@ -6,6 +6,7 @@
 #define HQKIT_ANALYSIS_H
 
 #include "hqkit/atmos.h"
+#include "hqkit/authority.h"
 #include "hqkit/hq.h"
 #include "hqkit/model.h"
 #include "hqkit/trim.h"
@@ -66,6 +67,19 @@ typedef struct {
   double tolerance;               /* m/s */
 } hq_analysis_stall;
 
+/* One manoeuvre of the study (`manoeuvres:`): flown at every point of the conditions it names
+ * (all when none) with the nominal data, and the minimum-authority search of each control. */
+#define HQ_ANALYSIS_MAX_MANOEUVRES 16
+#define HQ_ANALYSIS_MAX_CONTROLS 6
+typedef struct {
+  const hq_manoeuvre_type *type;
+  int line, column;               /* where it was written */
+  int ncontrols;                  /* the controls whose minimum authority is searched */
+  char control[HQ_ANALYSIS_MAX_CONTROLS][HQ_NAME_MAX];  /* an effector's or a pilot input's name */
+  int nconditions;                /* 0: every condition of the study */
+  int conditions[HQ_ANALYSIS_MAX_LIST];                 /* indices into the study's conditions */
+} hq_analysis_manoeuvre;
+
 typedef struct {
   char path[512];
   char name[HQ_NAME_MAX];
@@ -86,6 +100,10 @@ typedef struct {
   char geometry_path[1024];       /* `geometry:` .avl file for the plan view, "" = none */
   int trim_inputs_given;
   char trim_pitch[HQ_NAME_MAX], trim_roll[HQ_NAME_MAX], trim_yaw[HQ_NAME_MAX];
+  int nmanoeuvres;                /* `manoeuvres:` (0 = none) */
+  hq_analysis_manoeuvre manoeuvres[HQ_ANALYSIS_MAX_MANOEUVRES];
+  hq_manoeuvre_settings manoeuvre_settings;   /* `manoeuvre_settings:` over hq_manoeuvre_settings_default */
+  hq_authority_options authority;             /* its `authority:` over hq_authority_options_default */
 } hq_analysis;
 
 hq_analysis *hq_analysis_load(const char *path, hq_diag *d);
