@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -19,6 +20,17 @@ static const char *help =
   "  --threads N    worker threads (default 1)\n\n"
   "exit codes: 0 done (whatever the Levels), 1 usage, 2 malformed analysis or model file\n"
   "  (file:line:column), 4 a report could not be written.\n";
+
+/* Progress on a terminal (stderr): jobs done of the total, rewritten in place. */
+static void progress(void *ctx, int done, int total)
+{
+  int *shown = ctx;
+  int pct = total > 0 ? (int)(100.0 * done / total) : 100;
+  if (pct == *shown && done < total) return;
+  *shown = pct;
+  fprintf(stderr, "\rhqkit run: %d of %d jobs (%d %%)%s", done, total, pct, done >= total ? "\n" : "");
+  fflush(stderr);
+}
 
 int hq_cmd_run(int argc, char **argv)
 {
@@ -51,7 +63,12 @@ int hq_cmd_run(int argc, char **argv)
   else snprintf(dir, sizeof dir, "reports/%s", a->name);
   hq_study s;
   int rc = 0;
-  if (hq_study_run(a, threads, &s, &d) || hq_study_write_reports(a, &s, dir, &d)) rc = hq_cli_fail(&d);
+  int shown = -1, tty = isatty(STDERR_FILENO);
+  if (hq_study_run_progress(a, threads, tty ? progress : NULL, &shown, &s, &d) || hq_study_write_reports(a, &s, dir, &d))
+  {
+    if (tty && shown >= 0 && shown < 100) fputc('\n', stderr); /* the progress line ends before the message */
+    rc = hq_cli_fail(&d);
+  }
   else {
     hq_study_summary sum;
     hq_study_summarize(&s, &sum);

@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The report of a study: the figures (SVG, made first), then every file written atomically in
  * the output folder: hq-levels.md, .html, .csv, .json and stall-speeds.csv (one file per
- * format: report_markdown.c, report_html.c, report_csv.c, report_json.c). */
+ * format: report_markdown.c, report_html.c, report_csv.c, report_json.c); with manoeuvres the
+ * manoeuvre report after it: its figures, manoeuvres.md, .html, .csv, authority.csv, needs.csv,
+ * manoeuvres.json (report_manoeuvres_*.c, report_manoeuvre_*.c). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +20,8 @@ double hq_report_thrust(const hq_model *m, const hq_point_result *r)
   return t;
 }
 
-/* kind: 0 plan view, 1 Dutch-roll chart (arg = category), 2 root map, 3 runs of condition arg */
+/* kind: 0 plan view, 1 Dutch-roll chart (arg = category), 2 root map, 3 runs of condition arg,
+ * 4 required deflection of effector arg, 5 sizing run of need arg */
 static hq_status one_figure(const hq_analysis *a, const hq_study *s, hq_report_figures *fs, int kind, int arg,
                              hq_diag *d)
 {
@@ -48,6 +51,19 @@ static hq_status one_figure(const hq_analysis *a, const hq_study *s, hq_report_f
     st = hq_report_root_map(mem, a, s, d);
     snprintf(g->file, sizeof g->file, "root-map.svg");
     snprintf(g->caption, sizeof g->caption, "Root map of the trimmed points");
+  } else if (kind == 4) {
+    const char *e = a->model->effectors[arg].name;
+    st = hq_report_deflection_chart(mem, a, s, arg, d);
+    snprintf(g->file, sizeof g->file, "required-deflection-%.40s.svg", e);
+    snprintf(g->caption, sizeof g->caption, "Required deflection of %s against Mach, every manoeuvre and dataset, with its stop", e);
+  } else if (kind == 5) {
+    const hq_study_need *n = &s->needs[arg];
+    const char *ds = a->model->datasets[n->dataset].name;
+    st = hq_report_sizing_run_chart(mem, a, s, arg, d);
+    snprintf(g->file, sizeof g->file, "sizing-run-%.20s-%.20s.svg", n->control, ds);
+    snprintf(g->caption, sizeof g->caption, "Sizing run of %s, %s: %s at k = %.4f", n->control, ds,
+             a->manoeuvres[s->cells[s->searches[n->derivative_case].cell].manoeuvre].type->name,
+             s->searches[n->derivative_case].result.k);
   } else {
     st = hq_report_dutch_roll_histories(mem, a, s, arg, d);
     snprintf(g->file, sizeof g->file, "dutch-roll-runs-%02d.svg", arg + 1);
@@ -73,6 +89,19 @@ static hq_status make_figures(const hq_analysis *a, const hq_study *s, hq_report
     for (int i = 0; i < s->npoints; i++) runs += s->points[i].condition == c && s->results[i].dutch_sim.nhist >= 2;
     if (runs) st = one_figure(a, s, fs, 3, c, d);
   }
+  return st;
+}
+
+/* The manoeuvre report's: a required-deflection chart per deflected surface, a chart per sizing run
+ * with a history. */
+static hq_status make_manoeuvre_figures(const hq_analysis *a, const hq_study *s, hq_report_figures *fs, hq_diag *d)
+{
+  memset(fs, 0, sizeof *fs);
+  hq_status st = HQ_OK;
+  for (int e = 0; e < a->model->neffectors && !st; e++)
+    if (hq_report_surface_deflected(s, e)) st = one_figure(a, s, fs, 4, e, d);
+  for (int k = 0; k < s->nneeds && !st; k++)
+    if (s->needs[k].run.done && s->needs[k].run.nsamples >= 2) st = one_figure(a, s, fs, 5, k, d);
   return st;
 }
 
@@ -117,6 +146,17 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
   if (!st) st = write_one(dir, "hq-levels.csv", hq_report_write_csv, &rep, d);
   if (!st) st = write_one(dir, "hq-levels.json", hq_report_write_json, &rep, d);
   if (!st && a->stall.enabled) st = write_one(dir, "stall-speeds.csv", hq_report_write_stall_csv, &rep, d);
+  free_figures(&fs);
+  if (st || !a->nmanoeuvres) return st;
+  /* the manoeuvres and their authority: a report of their own */
+  if ((st = make_manoeuvre_figures(a, s, &fs, d))) { free_figures(&fs); return st; }
+  for (int k = 0; k < fs.n && !st; k++) st = write_bytes(dir, &fs.fig[k], d);
+  if (!st) st = write_one(dir, "manoeuvres.md", hq_report_write_manoeuvres_markdown, &rep, d);
+  if (!st) st = write_one(dir, "manoeuvres.html", hq_report_write_manoeuvres_html, &rep, d);
+  if (!st) st = write_one(dir, "manoeuvres.csv", hq_report_write_manoeuvres_csv, &rep, d);
+  if (!st) st = write_one(dir, "authority.csv", hq_report_write_authority_csv, &rep, d);
+  if (!st) st = write_one(dir, "needs.csv", hq_report_write_needs_csv, &rep, d);
+  if (!st) st = write_one(dir, "manoeuvres.json", hq_report_write_manoeuvres_json, &rep, d);
   free_figures(&fs);
   return st;
 }

@@ -23,7 +23,7 @@ typedef struct {
   size_t len;
 } hq_report_figure;
 
-#define HQ_REPORT_MAX_FIGURES (6 + HQ_ANALYSIS_MAX_LIST)
+#define HQ_REPORT_MAX_FIGURES (6 + HQ_ANALYSIS_MAX_LIST + 64)
 typedef struct {
   int n;
   hq_report_figure fig[HQ_REPORT_MAX_FIGURES];
@@ -60,6 +60,13 @@ void hq_report_html_row(FILE *f, const hq_report_row *r, int header);
 void hq_report_html_heading(FILE *f, const char *text);
 void hq_report_html_paragraph(FILE *f, const char *text);
 
+/* A table row, heading or paragraph in the markup chosen by html (report_tables.c); a row's next
+ * cell, printf-style (cut at HQ_REPORT_CELLW). */
+void hq_report_emit(FILE *f, int html, const hq_report_row *r, int header);
+void hq_report_heading(FILE *f, int html, const char *text);
+void hq_report_paragraph(FILE *f, int html, const char *text);
+void hq_report_add(hq_report_row *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* The body of the Markdown and HTML reports, in either markup (report_tables.c): the
  * introduction, the HQ-Level table and its sources, then the tables present only when the
  * analysis asks for them (conditions as published, published Levels, stall speeds). */
@@ -72,5 +79,38 @@ double hq_report_thrust(const hq_model *m, const hq_point_result *r);
 hq_status hq_report_dutch_roll_chart(FILE *f, const hq_analysis *a, const hq_study *s, hq_category cat, hq_diag *d);
 hq_status hq_report_root_map(FILE *f, const hq_analysis *a, const hq_study *s, hq_diag *d);
 hq_status hq_report_dutch_roll_histories(FILE *f, const hq_analysis *a, const hq_study *s, int condition, hq_diag *d);
+
+/* ---- the manoeuvre report (analysis key manoeuvres): manoeuvres.md, .html, .csv, .json,
+ * authority.csv, needs.csv and its figures (report_manoeuvres*.c) ---------------------------- */
+
+hq_status hq_report_write_manoeuvres_markdown(FILE *f, const hq_report *rep);
+hq_status hq_report_write_manoeuvres_html(FILE *f, const hq_report *rep);
+hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_authority_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_needs_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_manoeuvres_json(FILE *f, const hq_report *rep);
+/* The body of manoeuvres.md / .html in either markup (report_manoeuvre_tables.c). */
+void hq_report_write_manoeuvre_sections(FILE *f, const hq_analysis *a, const hq_study *s, int html);
+/* The figures: required deflection against Mach of one surface (every cell's largest deflection,
+ * one series per manoeuvre and dataset, the stop drawn), and a need's sizing run
+ * (report_manoeuvre_plots.c). */
+hq_status hq_report_deflection_chart(FILE *f, const hq_analysis *a, const hq_study *s, int effector, hq_diag *d);
+hq_status hq_report_sizing_run_chart(FILE *f, const hq_analysis *a, const hq_study *s, int need, hq_diag *d);
+/* Surfaces deflected by at least one flown cell (the others are named, not charted). */
+int hq_report_surface_deflected(const hq_study *s, int effector);
+/* The cell of the same manoeuvre at the same condition, mass case and CG with dataset ds, or -1. */
+int hq_report_cell_with_dataset(const hq_study *s, int cell, int ds);
+/* The moment name of an axis ("Cl", "Cm", "Cn"; "-" for -1). */
+const char *hq_report_axis_name(int axis);
+/* "M 0.20 MLW, MLW_forw0": a point without its dataset (the report's case label). */
+void hq_report_case_label(const hq_analysis *a, const hq_analysis_point *p, char *buf, size_t n);
+/* The check that decides a cell: the one that failed first, or when met the one with the smallest
+ * margin against its limit (relative to the limit's size); -1 when there is no check. */
+int hq_report_deciding_check(const hq_manoeuvre_result *r);
+/* A check's value in its printed unit (deg for "deg", else SI). */
+double hq_report_check_value(const hq_manoeuvre_check *c, double v);
+/* The difference in % of a required deflection against the reference dataset's (the last listed:
+ * 100 (|d| - |d_ref|) / |d_ref|); NAN when the reference is under 0.1 deg. */
+double hq_report_deflection_difference(double d, double d_ref);
 
 #endif

@@ -61,17 +61,15 @@ static void crit_cell(const hq_point_result *r, int c, char *buf, size_t n)
     snprintf(buf, n, "%.4g (L%s)", l->value, level_text(l->level));
 }
 
-/* One row of a table (the header row when header is set), in the report's markup. */
-static void emit(FILE *f, int html, const hq_report_row *r, int header)
+void hq_report_emit(FILE *f, int html, const hq_report_row *r, int header)
 {
   if (html) hq_report_html_row(f, r, header);
   else hq_report_markdown_row(f, r, header);
 }
 
-/* The next cell of a row, printf-style. */
-static void add(hq_report_row *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void add(hq_report_row *r, const char *fmt, ...)
+void hq_report_add(hq_report_row *r, const char *fmt, ...)
 {
+  if (r->n >= HQ_REPORT_NCELL) return; /* a bound of the writers, not a case */
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(r->cell[r->n++], HQ_REPORT_CELLW, fmt, ap);
@@ -83,37 +81,37 @@ static void write_table(FILE *f, const hq_analysis *a, const hq_study *s, int ht
 {
   const hq_model *m = a->model;
   hq_report_row h = {0};
-  add(&h, "point");
-  add(&h, "cat");
-  add(&h, "trim");
-  add(&h, "alpha (deg)");
-  add(&h, "throttle");
-  add(&h, "thrust (kN)");
-  add(&h, "pitch input (deg)");
+  hq_report_add(&h, "point");
+  hq_report_add(&h, "cat");
+  hq_report_add(&h, "trim");
+  hq_report_add(&h, "alpha (deg)");
+  hq_report_add(&h, "throttle");
+  hq_report_add(&h, "thrust (kN)");
+  hq_report_add(&h, "pitch input (deg)");
   for (int c = 0; c < HQ_NCRIT; c++)
-    if (c != HQ_CRIT_DUTCH_ROLL_SIM || a->dutch_roll.enabled) add(&h, "%s", crit_label[c]);
-  if (a->dutch_roll.enabled) add(&h, "DR nonlinear - linear (d wn / d zeta)");
-  add(&h, "worst");
+    if (c != HQ_CRIT_DUTCH_ROLL_SIM || a->dutch_roll.enabled) hq_report_add(&h, "%s", crit_label[c]);
+  if (a->dutch_roll.enabled) hq_report_add(&h, "DR nonlinear - linear (d wn / d zeta)");
+  hq_report_add(&h, "worst");
   if (html) fputs("<table>\n", f);
-  emit(f, html, &h, 1);
+  hq_report_emit(f, html, &h, 1);
   for (int i = 0; i < s->npoints; i++) {
     const hq_point_result *r = &s->results[i];
     hq_report_row w = {0};
-    add(&w, "%s", s->points[i].id);
-    add(&w, "%s", hq_criteria_category_name(r->category));
+    hq_report_add(&w, "%s", s->points[i].id);
+    hq_report_add(&w, "%s", hq_criteria_category_name(r->category));
     if (!r->trimmed) {
-      add(&w, html ? "not trimmable: %.600s" : "**not trimmable**: %.600s", r->message);
-      while (w.n < h.n) add(&w, " ");
-      emit(f, html, &w, 0);
+      hq_report_add(&w, html ? "not trimmable: %.600s" : "**not trimmable**: %.600s", r->message);
+      while (w.n < h.n) hq_report_add(&w, " ");
+      hq_report_emit(f, html, &w, 0);
       continue;
     }
     int pi = pitch_input(m, r);
-    add(&w, "%s", r->trim.verdict == HQ_TRIM_ON_LIMIT ? "on limit" : "trimmed");
-    add(&w, "%.3f", r->trim.x[1] * HQ_REPORT_DEG);
-    add(&w, "%.4f", throttle_of(m, r));
-    add(&w, "%.2f", hq_report_thrust(m, r) / 1000);
-    if (pi >= 0) add(&w, "%.3f", r->trim.u[pi] * HQ_REPORT_DEG);
-    else add(&w, "-");
+    hq_report_add(&w, "%s", r->trim.verdict == HQ_TRIM_ON_LIMIT ? "on limit" : "trimmed");
+    hq_report_add(&w, "%.3f", r->trim.x[1] * HQ_REPORT_DEG);
+    hq_report_add(&w, "%.4f", throttle_of(m, r));
+    hq_report_add(&w, "%.2f", hq_report_thrust(m, r) / 1000);
+    if (pi >= 0) hq_report_add(&w, "%.3f", r->trim.u[pi] * HQ_REPORT_DEG);
+    else hq_report_add(&w, "-");
     for (int c = 0; c < HQ_NCRIT; c++) {
       if (c == HQ_CRIT_DUTCH_ROLL_SIM && !a->dutch_roll.enabled) continue;
       crit_cell(r, c, w.cell[w.n], HQ_REPORT_CELLW);
@@ -126,12 +124,12 @@ static void write_table(FILE *f, const hq_analysis *a, const hq_study *s, int ht
       for (int k = 0; k < r->nmodes; k++)
         if (r->modes[k].kind == HQ_MODE_DUTCH_ROLL) { dr = &r->modes[k]; break; }
       if (dr && r->dutch_sim.ok)
-        add(&w, "%+.3f / %+.4f (%+.1f %% / %+.1f %%)", r->dutch_sim.wn - dr->wn, r->dutch_sim.zeta - dr->zeta,
+        hq_report_add(&w, "%+.3f / %+.4f (%+.1f %% / %+.1f %%)", r->dutch_sim.wn - dr->wn, r->dutch_sim.zeta - dr->zeta,
             100 * (r->dutch_sim.wn / dr->wn - 1), 100 * (r->dutch_sim.zeta / dr->zeta - 1));
-      else add(&w, "-");
+      else hq_report_add(&w, "-");
     }
-    add(&w, "%s", r->worst_level ? level_text(r->worst_level) : "-");
-    emit(f, html, &w, 0);
+    hq_report_add(&w, "%s", r->worst_level ? level_text(r->worst_level) : "-");
+    hq_report_emit(f, html, &w, 0);
   }
   if (html) fputs("</table>\n", f);
 }
@@ -149,13 +147,13 @@ static void write_intro(FILE *f, const hq_analysis *a, const hq_study *s, int ht
              "that setting, kN.%s", p0, p1);
 }
 
-static void heading(FILE *f, int html, const char *text)
+void hq_report_heading(FILE *f, int html, const char *text)
 {
   if (html) hq_report_html_heading(f, text);
   else hq_report_markdown_heading(f, text);
 }
 
-static void paragraph(FILE *f, int html, const char *text)
+void hq_report_paragraph(FILE *f, int html, const char *text)
 {
   if (html) hq_report_html_paragraph(f, text);
   else hq_report_markdown_paragraph(f, text);
@@ -182,19 +180,19 @@ static void write_conditions(FILE *f, const hq_analysis *a, int html)
 {
   if (!any_published(a)) return;
   const hq_model *m = a->model;
-  heading(f, html, "Flight conditions: as flown and as published");
+  hq_report_heading(f, html, "Flight conditions: as flown and as published");
   hq_report_row h = {0};
-  add(&h, "condition");
-  add(&h, "altitude (m)");
-  add(&h, "Mach");
-  add(&h, "TAS flown (m/s)");
-  add(&h, "TAS published (m/s)");
-  add(&h, "rho ISA (kg/m^3)");
-  add(&h, "rho published (kg/m^3)");
-  add(&h, "Re_c ISA (1e7)");
-  add(&h, "agreement");
+  hq_report_add(&h, "condition");
+  hq_report_add(&h, "altitude (m)");
+  hq_report_add(&h, "Mach");
+  hq_report_add(&h, "TAS flown (m/s)");
+  hq_report_add(&h, "TAS published (m/s)");
+  hq_report_add(&h, "rho ISA (kg/m^3)");
+  hq_report_add(&h, "rho published (kg/m^3)");
+  hq_report_add(&h, "Re_c ISA (1e7)");
+  hq_report_add(&h, "agreement");
   if (html) fputs("<table>\n", f);
-  emit(f, html, &h, 1);
+  hq_report_emit(f, html, &h, 1);
   int flagged = 0;
   for (int c = 0; c < a->nconditions; c++) {
     const hq_analysis_condition *cd = &a->conditions[c];
@@ -208,16 +206,16 @@ static void write_conditions(FILE *f, const hq_analysis *a, int html)
       continue;
     const hq_analysis_published *pb = &cd->published;
     hq_report_row w = {0};
-    add(&w, "%s", cd->label);
-    add(&w, "%.0f", cd->altitude);
-    add(&w, "%.3f", air.mach);
-    add(&w, "%.2f", t.vt);
-    if (!isnan(pb->tas)) add(&w, "%.*f", printed_decimals(pb->tol_tas), pb->tas);
-    else add(&w, "-");
-    add(&w, "%.4f", isa.rho);
-    if (!isnan(pb->density)) add(&w, "%.*f", printed_decimals(pb->tol_density), pb->density);
-    else add(&w, "-");
-    add(&w, "%.2f", isa.rho * t.vt * m->c / isa.mu / 1e7);
+    hq_report_add(&w, "%s", cd->label);
+    hq_report_add(&w, "%.0f", cd->altitude);
+    hq_report_add(&w, "%.3f", air.mach);
+    hq_report_add(&w, "%.2f", t.vt);
+    if (!isnan(pb->tas)) hq_report_add(&w, "%.*f", printed_decimals(pb->tol_tas), pb->tas);
+    else hq_report_add(&w, "-");
+    hq_report_add(&w, "%.4f", isa.rho);
+    if (!isnan(pb->density)) hq_report_add(&w, "%.*f", printed_decimals(pb->tol_density), pb->density);
+    else hq_report_add(&w, "-");
+    hq_report_add(&w, "%.2f", isa.rho * t.vt * m->c / isa.mu / 1e7);
     char note[HQ_REPORT_CELLW] = "";
     int n = 0;
     if (!isnan(pb->tas) && fabs(t.vt - pb->tas) > pb->tol_tas * (1 + 1e-9))
@@ -227,15 +225,15 @@ static void write_conditions(FILE *f, const hq_analysis *a, int html)
       n += snprintf(note + n, sizeof note - (size_t)n, "rho differs by %+.4f kg/m^3 (%+.2f %%); ", isa.rho - pb->density,
                     100 * (isa.rho / pb->density - 1));
     if (n) { note[n - 2] = 0; flagged++; }
-    if (isnan(pb->tas) && isnan(pb->density)) add(&w, "nothing published");
-    else add(&w, "%s", n ? note : "within the printed rounding");
-    emit(f, html, &w, 0);
+    if (isnan(pb->tas) && isnan(pb->density)) hq_report_add(&w, "nothing published");
+    else hq_report_add(&w, "%s", n ? note : "within the printed rounding");
+    hq_report_emit(f, html, &w, 0);
   }
   if (html) fputs("</table>\n", f);
   char text[300];
   snprintf(text, sizeof text, "%d of %d conditions differ from the published values by more than the rounding of the "
            "printed number (half a unit of its last digit).", flagged, a->nconditions);
-  paragraph(f, html, text);
+  hq_report_paragraph(f, html, text);
 }
 
 static int dr_level(const hq_point_result *r, int c) { return r->has[c] ? r->crit[c].level : 0; }
@@ -246,25 +244,25 @@ static void write_published_levels(FILE *f, const hq_analysis *a, const hq_study
   int any = 0;
   for (int c = 0; c < a->nconditions; c++) any |= a->conditions[c].published.dutch_roll_level != 0;
   if (!any) return;
-  heading(f, html, "Dutch roll: this study against the published Levels");
+  hq_report_heading(f, html, "Dutch roll: this study against the published Levels");
   hq_report_row h = {0};
-  add(&h, "point");
-  add(&h, "cat");
-  add(&h, "published Level");
-  add(&h, "DR linear: wn / zeta (Level)");
-  if (a->dutch_roll.enabled) add(&h, "DR nonlinear: wn / zeta (Level)");
-  add(&h, "agreement");
+  hq_report_add(&h, "point");
+  hq_report_add(&h, "cat");
+  hq_report_add(&h, "published Level");
+  hq_report_add(&h, "DR linear: wn / zeta (Level)");
+  if (a->dutch_roll.enabled) hq_report_add(&h, "DR nonlinear: wn / zeta (Level)");
+  hq_report_add(&h, "agreement");
   if (html) fputs("<table>\n", f);
-  emit(f, html, &h, 1);
+  hq_report_emit(f, html, &h, 1);
   int same[2] = {0, 0}, total = 0;
   for (int i = 0; i < s->npoints; i++) {
     const hq_analysis_condition *cd = &a->conditions[s->points[i].condition];
     const hq_point_result *r = &s->results[i];
     if (!cd->published.dutch_roll_level) continue;
     hq_report_row w = {0};
-    add(&w, "%s", s->points[i].id);
-    add(&w, "%s", hq_criteria_category_name(r->category));
-    add(&w, "%d", cd->published.dutch_roll_level);
+    hq_report_add(&w, "%s", s->points[i].id);
+    hq_report_add(&w, "%s", hq_criteria_category_name(r->category));
+    hq_report_add(&w, "%d", cd->published.dutch_roll_level);
     crit_cell(r, HQ_CRIT_DUTCH_ROLL, w.cell[w.n++], HQ_REPORT_CELLW);
     if (a->dutch_roll.enabled) {
       crit_cell(r, HQ_CRIT_DUTCH_ROLL_SIM, w.cell[w.n], HQ_REPORT_CELLW);
@@ -283,8 +281,8 @@ static void write_published_levels(FILE *f, const hq_analysis *a, const hq_study
       else n += snprintf(note + n, sizeof note - (size_t)n, "%s: %d %s; ", what, abs(l - pl), l > pl ? "worse" : "better");
     }
     note[n - 2] = 0;
-    add(&w, "%s", note);
-    emit(f, html, &w, 0);
+    hq_report_add(&w, "%s", note);
+    hq_report_emit(f, html, &w, 0);
   }
   if (html) fputs("</table>\n", f);
   char text[600];
@@ -293,51 +291,51 @@ static void write_published_levels(FILE *f, const hq_analysis *a, const hq_study
   int k = snprintf(text, sizeof text, "Same Level as published: linear model %d of %d points", same[0], total);
   if (a->dutch_roll.enabled) k += snprintf(text + k, sizeof text - (size_t)k, ", nonlinear run %d of %d", same[1], total);
   snprintf(text + k, sizeof text - (size_t)k, ". Published: %s.", src[0] ? src : "see the analysis file");
-  paragraph(f, html, text);
+  hq_report_paragraph(f, html, text);
 }
 
 /* The lowest trimmable speed per configuration (analysis key stall_speed). */
 static void write_stall(FILE *f, const hq_analysis *a, const hq_study *s, int html)
 {
   if (!a->stall.enabled) return;
-  heading(f, html, "Lowest trimmable speed");
+  hq_report_heading(f, html, "Lowest trimmable speed");
   char text[400];
   snprintf(text, sizeof text, "Level flight at %.0f m, all engines; searched down from the slowest speed the study flies "
            "in each configuration to a bracket of %.3g m/s. The limit is the trim that fails just below (method.md: "
            "the stall speed of a pitch-break-limited wing is the lowest trimmable speed).", a->stall.altitude, a->stall.tolerance);
-  paragraph(f, html, text);
+  hq_report_paragraph(f, html, text);
   hq_report_row h = {0};
-  add(&h, "configuration");
-  add(&h, "TAS (m/s)");
-  add(&h, "EAS (m/s)");
-  add(&h, "alpha (deg)");
-  add(&h, "pitch input (deg)");
-  add(&h, "throttle");
-  add(&h, "thrust (kN)");
-  add(&h, "on a limit");
-  add(&h, "limited by (the trim just below)");
+  hq_report_add(&h, "configuration");
+  hq_report_add(&h, "TAS (m/s)");
+  hq_report_add(&h, "EAS (m/s)");
+  hq_report_add(&h, "alpha (deg)");
+  hq_report_add(&h, "pitch input (deg)");
+  hq_report_add(&h, "throttle");
+  hq_report_add(&h, "thrust (kN)");
+  hq_report_add(&h, "on a limit");
+  hq_report_add(&h, "limited by (the trim just below)");
   if (html) fputs("<table>\n", f);
-  emit(f, html, &h, 1);
+  hq_report_emit(f, html, &h, 1);
   for (int k = 0; k < s->nstall; k++) {
     const hq_study_stall *c = &s->stall[k];
     hq_report_row w = {0};
-    add(&w, "%s", c->label);
+    hq_report_add(&w, "%s", c->label);
     if (!c->found) {
-      add(&w, html ? "not found: %.600s" : "**not found**: %.600s", c->reason);
-      while (w.n < h.n) add(&w, " ");
-      emit(f, html, &w, 0);
+      hq_report_add(&w, html ? "not found: %.600s" : "**not found**: %.600s", c->reason);
+      while (w.n < h.n) hq_report_add(&w, " ");
+      hq_report_emit(f, html, &w, 0);
       continue;
     }
-    add(&w, "%.2f", c->speed);
-    add(&w, "%.2f", c->eas);
-    add(&w, "%.2f", c->alpha * HQ_REPORT_DEG);
-    if (c->pitch_name[0]) add(&w, "%s %.2f", c->pitch_name, c->pitch_input * HQ_REPORT_DEG);
-    else add(&w, "-");
-    add(&w, "%.4f", c->throttle);
-    add(&w, "%.1f", c->thrust / 1000);
-    add(&w, "%s", c->on_limit[0] ? c->on_limit : "none");
-    add(&w, "%s", c->reason);
-    emit(f, html, &w, 0);
+    hq_report_add(&w, "%.2f", c->speed);
+    hq_report_add(&w, "%.2f", c->eas);
+    hq_report_add(&w, "%.2f", c->alpha * HQ_REPORT_DEG);
+    if (c->pitch_name[0]) hq_report_add(&w, "%s %.2f", c->pitch_name, c->pitch_input * HQ_REPORT_DEG);
+    else hq_report_add(&w, "-");
+    hq_report_add(&w, "%.4f", c->throttle);
+    hq_report_add(&w, "%.1f", c->thrust / 1000);
+    hq_report_add(&w, "%s", c->on_limit[0] ? c->on_limit : "none");
+    hq_report_add(&w, "%s", c->reason);
+    hq_report_emit(f, html, &w, 0);
   }
   if (html) fputs("</table>\n", f);
 }

@@ -38,10 +38,12 @@ hq_status hq_study_stall_cases(const hq_analysis *a, hq_study *s, hq_diag *d)
 {
   s->nstall = 0;
   s->stall = NULL;
-  if (!a->stall.enabled) return HQ_OK;
+  s->point_stall = NULL;
+  if (!a->stall.enabled && !a->nmanoeuvres) return HQ_OK; /* the manoeuvres' targets may be multiples of it */
   const hq_model *m = a->model;
   s->stall = calloc((size_t)s->npoints + 1, sizeof *s->stall);
-  if (!s->stall) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  s->point_stall = calloc((size_t)s->npoints + 1, sizeof *s->point_stall);
+  if (!s->stall || !s->point_stall) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   for (int i = 0; i < s->npoints; i++) {
     const hq_analysis_point *p = &s->points[i];
     hq_aircraft ac;
@@ -53,6 +55,7 @@ hq_status hq_study_stall_cases(const hq_analysis *a, hq_study *s, hq_diag *d)
     int k = 0;
     while (k < s->nstall && !same_case(&s->stall[k], &ac, p, m->nconfig)) k++;
     hq_study_stall *c = &s->stall[k];
+    s->point_stall[i] = k;
     if (k == s->nstall) {
       s->nstall++;
       c->mass_case = p->mass_case;
@@ -129,4 +132,11 @@ hq_status hq_study_stall_run(const hq_analysis *a, hq_study_stall *c, hq_diag *d
     n += snprintf(c->on_limit + n, sizeof c->on_limit - (size_t)n, "%s%s", k ? "; " : "", at->limited[k]);
   free(r);
   return HQ_OK;
+}
+
+double hq_study_point_stall_speed(const hq_study *s, int point)
+{
+  if (!s->point_stall || point < 0 || point >= s->npoints) return NAN;
+  const hq_study_stall *c = &s->stall[s->point_stall[point]];
+  return c->found ? c->speed : NAN;
 }

@@ -23,3 +23,11 @@ add_test(NAME test_modes_not_trimmable
 # The Flying-V study's additions: the lowest-trimmable-speed table, the plan view of a geometry.
 hq_test(test_study_stall SOURCES test_study_stall.c LIBS hq_study)
 hq_test(test_plan_view SOURCES test_plan_view.c LIBS hq_study)
+# Manoeuvres and authority searches as study steps; the manoeuvre report's files the same bytes on
+# one thread and two.
+hq_test(test_study_manoeuvres SOURCES test_study_manoeuvres.c LIBS hq_study)
+set(HQ_MAN_OUT ${CMAKE_CURRENT_BINARY_DIR}/manoeuvres-small)
+add_test(NAME test_manoeuvres_threads_same_bytes
+  COMMAND sh -c "\"$1\" run tests/study/data/manoeuvres_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/manoeuvres_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in manoeuvres.md manoeuvres.html manoeuvres.csv manoeuvres.json authority.csv needs.csv hq-levels.json; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done && n=$(ls \"$2/t1\" | grep -c '^sizing-run-.*svg$') && test $n -eq 2 && for f in \"$2\"/t1/*.svg; do cmp \"$f\" \"$2/t2/$(basename \"$f\")\" || exit 1; done"
+          sh $<TARGET_FILE:hqkit> ${HQ_MAN_OUT}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

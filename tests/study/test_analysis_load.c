@@ -80,5 +80,27 @@ int main(void)
   /* theta (a given pitch attitude) is for straight flight without gamma */
   bad("theta_turn.yaml", HQ_EINPUT, 11, 12, "theta (pitch attitude) is for straight flight");
   bad("theta_gamma.yaml", HQ_EINPUT, 11, 12, "give one of them");
+  /* manoeuvres and their settings (analyses/README.md) */
+  bad("manoeuvre_unknown.yaml", HQ_EINPUT, 8, 27, "no manoeuvre 'barrel-roll'");
+  bad("manoeuvre_control.yaml", HQ_EINPUT, 9, 47, "no effector or surface input 'canard'");
+  bad("manoeuvre_tolerance.yaml", HQ_EINPUT, 10, 36, "tolerance");
+  bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
+  bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
+  bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");
+  bad("manoeuvre_settings_key.yaml", HQ_EINPUT, 9, 22, "unknown key 'step'");
+  bad("manoeuvre_condition.yaml", HQ_EINPUT, 9, 39, "no condition 'b'");
+  bad("manoeuvre_engine.yaml", HQ_EINPUT, 9, 37, "engine number from 1 to 1");
+  bad("manoeuvre_twice.yaml", HQ_EINPUT, 8, 28, "listed twice");
+  bad("manoeuvre_input.yaml", HQ_EINPUT, 10, 18, "no input 'flaperon'");
+  /* the shipped authority study: forw0, 8 conditions x 2 datasets, the method's gains */
+  a = hq_analysis_load("analyses/flying-v-authority.yaml", &d);
+  CHECK(a != NULL);
+  if (!a) { fprintf(stderr, "%s:%d:%d %s\n", d.file, d.line, d.column, d.message); CHECK_DONE(); }
+  CHECK(hq_analysis_points(a, &p, &n, &d) == HQ_OK);
+  CHECK(a->nconditions == 8 && n == 16 && a->nmanoeuvres == 6);
+  CHECK_STR(p[0].id, "M 0.20 MLW flap 40 deg MLW_forw0 vlm");
+  CHECK(fabs(a->manoeuvre_settings.gains.kp_bank - 5000 * M_PI / 180) < 1e-9 && a->manoeuvre_settings.settle == 60);
+  free(p);
+  hq_analysis_free(a);
   CHECK_DONE();
 }

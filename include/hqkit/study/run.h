@@ -8,6 +8,7 @@
 
 #include "hqkit/dynamics.h"
 #include "hqkit/study/analysis.h"
+#include "hqkit/study/manoeuvres.h"
 #include "hqkit/vlm/avl.h"
 #include "hqkit/hq.h"
 #include "hqkit/core/json.h"
@@ -123,19 +124,48 @@ typedef struct {
   int npoints;
   hq_analysis_point *points;
   hq_point_result *results;
-  int nstall;                /* stall_speed: one per distinct mass case x dataset x configuration */
+  int nstall;                /* stall_speed (or manoeuvres): one per distinct mass case x dataset x configuration */
   hq_study_stall *stall;
+  int *point_stall;          /* per point: its configuration's index into stall (NULL without stall cases) */
+  int ncells, nsearches, nneeds;   /* manoeuvres (hqkit/study/manoeuvres.h) */
+  hq_study_cell *cells;
+  hq_study_search *searches;
+  hq_study_need *needs;
   double seconds;            /* wall time of the evaluation */
 } hq_study;
 
+/* The aircraft and trim target of a point: its condition, dataset, mass case and CG, with the
+ * study's trim inputs. */
+hq_status hq_study_point_setup(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_trim_target *t,
+                               hq_diag *d);
+/* The lowest trimmable speed of a point's configuration (TAS, m/s), or NAN when none was found. */
+double hq_study_point_stall_speed(const hq_study *s, int point);
+/* The trim target at which manoeuvre m of the analysis is flown at point `point` (aircraft ac,
+ * the point's own target tp). */
+hq_status hq_study_manoeuvre_target(const hq_analysis *a, const hq_study *s, int point, int m, const hq_aircraft *ac,
+                                    const hq_trim_target *tp, hq_trim_target *out, hq_diag *d);
+/* One cell, one search, one sizing run (each fills only its own slot; a manoeuvre that cannot be
+ * trimmed or flown at its point is a result with its reason). Errors: HQ_ENOMEM, HQ_EINTERNAL. */
+hq_status hq_study_cell_run(const hq_analysis *a, const hq_study *s, hq_study_cell *c, hq_diag *d);
+hq_status hq_study_search_run(const hq_analysis *a, const hq_study *s, hq_study_search *q, hq_diag *d);
+hq_status hq_study_sizing_run_fly(const hq_analysis *a, const hq_study *s, hq_study_need *n, hq_diag *d);
+
 /* The configurations of the study's points (distinct mass case, CG, dataset, configuration in
- * point order), with the start speed of each search; s->stall is allocated here. */
+ * point order), with the start speed of each search; s->stall and s->point_stall are allocated
+ * here, when the analysis asks for stall speeds or has manoeuvres. */
 hq_status hq_study_stall_cases(const hq_analysis *a, hq_study *s, hq_diag *d);
 /* One stall search (fills st from its case fields). Failures are results (found = 0). */
 hq_status hq_study_stall_run(const hq_analysis *a, hq_study_stall *st, hq_diag *d);
 
-/* Evaluate every point of the analysis with nthreads threads (results do not depend on it). */
+/* Evaluate every point of the analysis with nthreads threads (results do not depend on it):
+ * the points and the stall searches, then the manoeuvres' cells and searches, then the sizing
+ * runs of their needs. */
 hq_status hq_study_run(const hq_analysis *a, int nthreads, hq_study *s, hq_diag *d);
+/* The same, calling progress(ctx, done, total) after every job (from the worker that finished it,
+ * one call at a time; done counts up to total over the three phases). */
+typedef void (*hq_study_progress_fn)(void *ctx, int done, int total);
+hq_status hq_study_run_progress(const hq_analysis *a, int nthreads, hq_study_progress_fn progress, void *ctx,
+                                hq_study *s, hq_diag *d);
 void hq_study_free(hq_study *s);
 
 /* Counts over a study's points: how many trimmed, and the trimmed ones by worst Level

@@ -1,0 +1,75 @@
+# Flying-V sizing manoeuvres and minimum control authority (method.md sections 1, 5, 6 and 8;
+# issue 10 deliverables 4 and 5): the eight flight conditions of method.md section 3 at the sizing
+# CG, both datasets, every manoeuvre of hqkit's library that applies, flown with the nominal data,
+# and the minimum-authority search of each surface it sizes. Regenerate with:
+#   hqkit run analyses/flying-v-authority.yaml
+#
+# Choices (the paper gives them, or they are said to be chosen here):
+# - CG: forw0, the sizing CG of the method ("the most forward CG at any weight", 28.1 m from the
+#   nose, method.md sections 2 and 8): MLW_forw0 at the three MLW conditions, MTOW_forw0 at the five
+#   MTOW ones. forw0 has no published inertia: the model uses the nearest published case's
+#   (models/flying-v/README.md).
+# - Speeds: U from M with the model's ISA speed of sound, as in flying-v-hq.yaml (whose report
+#   compares them with the paper's rounded table). Categories C (MLW) and B (MTOW) only label the
+#   HQ-Level table that every study writes next to the manoeuvre report.
+# - High-lift flap (configuration variable `flap`): 40 deg at MLW and 20 deg at MTOW at the four
+#   sea-level conditions, clean at altitude. The method sizes with the flap deployed at low speed
+#   (method.md section 8: "all at stall or approach speed with the flap deployed"; 40 deg MLW, 20 deg
+#   MTOW), and flying-v-hq.yaml flies the same settings at the same conditions.
+# - Datasets: vlm and rans-calibrated (method.md section 1: every effect is run with both; the
+#   report gives the required deflections side by side with their difference against
+#   rans-calibrated, the method's VLM-underestimates-by-29-44 % comparison).
+# - Manoeuvres (method.md section 6 table) and the searches of the surfaces each one sizes:
+#   trim-margin (elevator), steady-heading-sideslip (rudder, aileron), one-engine-inoperative and
+#   one-engine-inoperative-crosswind (rudder, aileron), bank-to-bank (aileron) at every condition;
+#   coordinated-turn, the layout's verification ("sizes: all"), is flown but not searched: it checks
+#   a layout, it sizes no one surface. Pull-up / push-over and take-off rotation are not in hqkit's
+#   manoeuvre library on this branch yet; they join this list (with their elevator searches and,
+#   for rotation, the MTOW sea-level condition only) when they are.
+# - Controls are the pilot inputs: elevator (the elevators and the elevons' symmetric part: the
+#   method's "elevator plus elevon"), aileron (the elevons' antisymmetric part), rudder (both
+#   winglet rudders). Their derivatives are reported on their own axes (Cm_de, Cl_da, Cn_dr).
+# - The offline pilot: the method's gains (method.md section 5, written out below), errors in rad
+#   and commands in deg; the flight-path and speed loops of the steady runs, the heading hold and
+#   their gains are hqkit's defaults (include/hqkit/manoeuvre.h). RK4 at 0.01 s. The steady
+#   manoeuvres settle for 60 s. Measured at this study's M 0.30 and M 0.85 MTOW points, 30 s would
+#   change the factors found by up to 20 % (one engine out at M 0.85) and turn the M 0.85 sideslip
+#   and crosswind cases to "not met" (the heading still turns): the runs have not settled by then,
+#   so the shorter time is not justified; a step of 0.02 s would change one factor by 78 % (the
+#   steady-heading sideslip's aileron at M 0.30 MTOW).
+# - The failed engine: engine 1 (the left; the model is symmetric, so the right gives the mirror).
+# - The search: factors up to 8 (8 times the data's effectiveness), bisected to 0.2 % of k.
+# - Lowest trimmable speed (level flight at sea level, every configuration flown): reported in
+#   the HQ-Level report; the manoeuvres whose target is a multiple of it (approach, rotation) use it.
+hqkit_analysis: 1
+name: flying-v-authority
+description: Flying-V (hqkit representative model) sizing manoeuvres and minimum control authority at the eight conditions of method.md section 3, forw0 (MLW_forw0, MTOW_forw0), vlm and rans-calibrated, flap 40 deg (MLW) / 20 deg (MTOW) at sea level
+model: ../models/flying-v/flying-v.yaml
+output: ../reports/flying-v-authority
+aircraft_class: III
+category: B
+datasets: [vlm, rans-calibrated]
+stall_speed: {altitude: 0 m, tolerance: 0.05 m/s}
+manoeuvre_settings:
+  inputs: {roll: aileron, yaw: rudder, pitch: elevator, thrust: throttle}
+  gains: {kp_bank: 5000 deg/rad, kd_bank: 1000 deg*s/rad, kp_sideslip: 5000 deg/rad, kd_sideslip: 5000 deg*s/rad}
+  dt: 0.01 s
+  settle: 60 s
+  failed_engine: 1
+  authority: {k_max: 8, tolerance: 0.002}
+manoeuvres:
+  - {name: trim-margin, authority: [elevator]}
+  - {name: steady-heading-sideslip, authority: [rudder, aileron]}
+  - {name: one-engine-inoperative, authority: [rudder, aileron]}
+  - {name: one-engine-inoperative-crosswind, authority: [rudder, aileron]}
+  - {name: bank-to-bank, authority: [aileron]}
+  - coordinated-turn
+conditions:
+  - {name: M 0.20 MLW flap 40 deg, mach: 0.2, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}
+  - {name: M 0.25 MLW flap 40 deg, mach: 0.25, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}
+  - {name: M 0.30 MLW flap 40 deg, mach: 0.3, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}
+  - {name: M 0.30 MTOW flap 20 deg, mach: 0.3, altitude: 0 m, mass_case: MTOW_forw0, config: {flap: 20 deg}}
+  - {name: M 0.40 MTOW, mach: 0.4, altitude: 5450 m, mass_case: MTOW_forw0}
+  - {name: M 0.60 MTOW, mach: 0.6, altitude: 7650 m, mass_case: MTOW_forw0}
+  - {name: M 0.70 MTOW, mach: 0.7, altitude: 9750 m, mass_case: MTOW_forw0}
+  - {name: M 0.85 MTOW, mach: 0.85, altitude: 11225 m, mass_case: MTOW_forw0}
