@@ -20,12 +20,16 @@
 #   report gives the required deflections side by side with their difference against
 #   rans-calibrated, the method's VLM-underestimates-by-29-44 % comparison).
 # - Manoeuvres (method.md section 6 table) and the searches of the surfaces each one sizes:
-#   trim-margin (elevator), steady-heading-sideslip (rudder, aileron), one-engine-inoperative and
-#   one-engine-inoperative-crosswind (rudder, aileron), bank-to-bank (aileron) at every condition;
+#   trim-margin, pull-up (1.5 g) and push-over (0.5 g) (elevator), steady-heading-sideslip,
+#   one-engine-inoperative and one-engine-inoperative-crosswind (rudder, aileron), bank-to-bank
+#   (aileron) at every condition; approach-pull-up (1.3 g) and approach-push-over (0.5 g) at the
+#   approach speed, 1.23 V_stall, "at landing speed": the MLW sea-level configuration, flown once
+#   (from the M 0.20 MLW condition: its speed is replaced by the approach speed, so the other two
+#   MLW conditions would repeat it); take-off-rotation (3 deg/s at 1.2 V_stall, free air as in the
+#   method) at MTOW: the M 0.30 MTOW sea-level condition with the take-off flap (elevator).
+#   V_stall is the lowest speed at which the configuration still trims (hq_manoeuvre_target).
 #   coordinated-turn, the layout's verification ("sizes: all"), is flown but not searched: it checks
-#   a layout, it sizes no one surface. Pull-up / push-over and take-off rotation are not in hqkit's
-#   manoeuvre library on this branch yet; they join this list (with their elevator searches and,
-#   for rotation, the MTOW sea-level condition only) when they are.
+#   a layout, it sizes no one surface.
 # - Controls are the pilot inputs: elevator (the elevators and the elevons' symmetric part: the
 #   method's "elevator plus elevon"), aileron (the elevons' antisymmetric part), rudder (both
 #   winglet rudders). Their derivatives are reported on their own axes (Cm_de, Cl_da, Cn_dr).
@@ -40,7 +44,7 @@
 # - The failed engine: engine 1 (the left; the model is symmetric, so the right gives the mirror).
 # - The search: factors up to 8 (8 times the data's effectiveness), bisected to 0.2 % of k.
 # - Lowest trimmable speed (level flight at sea level, every configuration flown): reported in
-#   the HQ-Level report; the manoeuvres whose target is a multiple of it (approach, rotation) use it.
+#   the HQ-Level report (the approach and rotation manoeuvres find their own from their condition).
 hqkit_analysis: 1
 name: flying-v-authority
 description: Flying-V (hqkit representative model) sizing manoeuvres and minimum control authority at the eight conditions of method.md section 3, forw0 (MLW_forw0, MTOW_forw0), vlm and rans-calibrated, flap 40 deg (MLW) / 20 deg (MTOW) at sea level
@@ -59,6 +63,11 @@ manoeuvre_settings:
   authority: {k_max: 8, tolerance: 0.002}
 manoeuvres:
   - {name: trim-margin, authority: [elevator]}
+  - {name: pull-up, authority: [elevator]}
+  - {name: push-over, authority: [elevator]}
+  - {name: approach-pull-up, authority: [elevator], conditions: [M 0.20 MLW flap 40 deg]}
+  - {name: approach-push-over, authority: [elevator], conditions: [M 0.20 MLW flap 40 deg]}
+  - {name: take-off-rotation, authority: [elevator], conditions: [M 0.30 MTOW flap 20 deg]}
   - {name: steady-heading-sideslip, authority: [rudder, aileron]}
   - {name: one-engine-inoperative, authority: [rudder, aileron]}
   - {name: one-engine-inoperative-crosswind, authority: [rudder, aileron]}

@@ -348,8 +348,6 @@ hq_analysis *hq_analysis_load(const char *path, hq_diag *d)
   hq_status s = HQ_OK;
   if (!a) { hq_ydoc_free(L.r.doc); hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); return NULL; }
   snprintf(a->path, sizeof a->path, "%s", path);
-  a->stall.start = NAN; /* stall_speed's defaults, also those of the manoeuvres' stall speeds without it */
-  a->stall.tolerance = 0.05;
   char dir[512];
   snprintf(dir, sizeof dir, "%s", path);
   char *slash = strrchr(dir, '/');

@@ -59,10 +59,12 @@ static hq_status read_gains(const hq_yread *r, hq_ynode *n, hq_manoeuvre_setting
       (st = read_gain(r, n, "kd_path", HQ_DIM_TIME, "0.5 deg*s/deg", &s->kd_path)) ||
       (st = read_gain(r, n, "kp_speed", per_speed, "0.1 s/m", &s->kp_speed)) ||
       (st = read_gain(r, n, "kd_speed", per_accel, "0.2 s^2/m", &s->kd_speed)) ||
+      (st = read_gain(r, n, "kp_pitch", HQ_DIM_FREQUENCY, "6 1/s", &s->kp_pitch)) ||
+      (st = read_gain(r, n, "ki_pitch", ((hq_dim){0, 0, -2, 0, 0}), "4 1/s^2", &s->ki_pitch)) ||
       (st = read_gain(r, n, "heading", HQ_DIM_NONE, "2 deg/deg", &s->heading_gain)))
     return st;
   static const char *const keys[] = {"kp_bank", "kd_bank", "kp_sideslip", "kd_sideslip", "kp_path", "kd_path",
-                                     "kp_speed", "kd_speed", "heading", NULL};
+                                     "kp_speed", "kd_speed", "kp_pitch", "ki_pitch", "heading", NULL};
   return hq_ynode_check_keys(r->doc, n, "manoeuvre_settings: gains", keys, r->d);
 }
 

@@ -61,29 +61,24 @@ hq_status hq_study_point_setup(const hq_analysis *a, const hq_analysis_point *p,
 }
 
 /* The one place that says at which trim a manoeuvre is flown: the point's own condition, or the
- * manoeuvre's own target (approach and rotation speeds are multiples of the configuration's lowest
- * trimmable speed, v_stall) when the library gives one. */
-hq_status hq_study_manoeuvre_target(const hq_analysis *a, const hq_study *s, int point, int m, const hq_aircraft *ac,
-                                    const hq_trim_target *tp, hq_trim_target *out, hq_diag *d)
+ * manoeuvre's own target (approach and rotation at multiples of the lowest trimmable speed). */
+hq_status hq_study_manoeuvre_target(const hq_analysis *a, int m, const hq_aircraft *ac, const hq_trim_target *tp,
+                                    hq_trim_target *out, double *v_stall, hq_diag *d)
 {
-  (void)a, (void)m, (void)ac, (void)d;
-  double v_stall = hq_study_point_stall_speed(s, point);
-  (void)v_stall;
-  *out = *tp;
-  return HQ_OK;
+  return hq_manoeuvre_target(a->manoeuvres[m].type, ac, tp, out, v_stall, d);
 }
 
-/* The point's aircraft and the manoeuvre's target; a target the manoeuvre cannot have there is
- * a message (returned as HQ_OK with *ok = 0). */
-static hq_status setup(const hq_analysis *a, const hq_study *s, int point, int m, hq_aircraft *ac, hq_trim_target *t,
-                       int *ok, char *why, size_t n, hq_diag *d)
+/* The point's aircraft and target tp, and the manoeuvre's target t (NULL: not wanted); a target the
+ * manoeuvre cannot have there is a message (returned as HQ_OK with *ok = 0). */
+static hq_status setup(const hq_analysis *a, const hq_study *s, int point, int m, hq_aircraft *ac, hq_trim_target *tp,
+                       hq_trim_target *t, double *v_stall, int *ok, char *why, size_t n, hq_diag *d)
 {
-  hq_trim_target tp;
-  hq_status st = hq_study_point_setup(a, &s->points[point], ac, &tp, d);
-  if (st) return st;
+  hq_status st = hq_study_point_setup(a, &s->points[point], ac, tp, d);
+  *ok = st == HQ_OK;
+  if (st || !t) return st;
   hq_diag sub;
   hq_diag_clear(&sub);
-  st = hq_study_manoeuvre_target(a, s, point, m, ac, &tp, t, &sub);
+  st = hq_study_manoeuvre_target(a, m, ac, tp, t, v_stall, &sub);
   *ok = st == HQ_OK;
   if (st == HQ_ENOMEM) { *d = sub; return st; }
   if (st) snprintf(why, n, "no trim target for %s here: %.500s", a->manoeuvres[m].type->name, sub.message);
@@ -94,20 +89,20 @@ hq_status hq_study_cell_run(const hq_analysis *a, const hq_study *s, hq_study_ce
 {
   const hq_manoeuvre_type *T = a->manoeuvres[c->manoeuvre].type;
   hq_aircraft ac;
-  hq_trim_target t;
+  hq_trim_target tp, t;
   int ok;
   c->flown = 0;
-  c->vt = c->mach = c->cas = c->alpha = NAN;
-  hq_status st = setup(a, s, c->point, c->manoeuvre, &ac, &t, &ok, c->message, sizeof c->message, d);
+  c->vt = c->mach = c->cas = c->alpha = c->v_stall = NAN;
+  hq_status st = setup(a, s, c->point, c->manoeuvre, &ac, &tp, &t, &c->v_stall, &ok, c->message, sizeof c->message, d);
   if (st || !ok) return st;
-  hq_trim_problem *tp = hq_trim_alloc(&ac, &t, d);
-  if (!tp) return d->status ? d->status : HQ_ENOMEM;
+  hq_trim_problem *prob = hq_trim_alloc(&ac, &t, d);
+  if (!prob) return d->status ? d->status : HQ_ENOMEM;
   hq_trim_result *tr = malloc(sizeof *tr);
-  if (!tr) { hq_trim_free(tp); return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); }
+  if (!tr) { hq_trim_free(prob); return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory"); }
   hq_diag sub;
   hq_diag_clear(&sub);
-  st = hq_trim_solve(tp, NULL, tr, &sub);
-  hq_trim_free(tp);
+  st = hq_trim_solve(prob, NULL, tr, &sub);
+  hq_trim_free(prob);
   c->evaluations = tr->evaluations;
   if (st == HQ_ENOMEM) { free(tr); *d = sub; return st; }
   if (st) {
@@ -137,15 +132,20 @@ hq_status hq_study_search_run(const hq_analysis *a, const hq_study *s, hq_study_
   const hq_study_cell *c = &s->cells[q->cell];
   const hq_analysis_manoeuvre *e = &a->manoeuvres[c->manoeuvre];
   hq_aircraft ac;
-  hq_trim_target t;
+  hq_trim_target tp;
   int ok;
   q->done = 0;
-  hq_status st = setup(a, s, c->point, c->manoeuvre, &ac, &t, &ok, q->message, sizeof q->message, d);
+  hq_status st = setup(a, s, c->point, c->manoeuvre, &ac, &tp, NULL, NULL, &ok, q->message, sizeof q->message, d);
   if (st || !ok) return st;
   hq_diag sub;
   hq_diag_clear(&sub);
-  st = hq_authority_search(e->type, &ac, &t, &a->manoeuvre_settings, e->control[q->control], &a->authority, &q->result,
+  /* from the point's own target: the search finds the manoeuvre's (hq_manoeuvre_target) itself */
+  st = hq_authority_search(e->type, &ac, &tp, &a->manoeuvre_settings, e->control[q->control], &a->authority, &q->result,
                            &sub);
+  if (st == HQ_ENUMERIC) { /* no target: the stall speed it is a multiple of was not found */
+    snprintf(q->message, sizeof q->message, "no trim target for %s here: %.560s", e->type->name, sub.message);
+    return HQ_OK;
+  }
   if (st == HQ_EUSAGE) {
     snprintf(q->message, sizeof q->message, "cannot be searched: %.580s", sub.message);
     return HQ_OK;

@@ -136,7 +136,8 @@ hq_status hq_study_sizing_run_fly(const hq_analysis *a, const hq_study *s, hq_st
   hq_aircraft ac;
   hq_trim_target tp, t;
   hq_status st = hq_study_point_setup(a, &s->points[c->point], &ac, &tp, d);
-  if (!st) st = hq_study_manoeuvre_target(a, s, c->point, c->manoeuvre, &ac, &tp, &t, d);
+  /* the target on the nominal aircraft, as the search takes it */
+  if (!st) st = hq_study_manoeuvre_target(a, c->manoeuvre, &ac, &tp, &t, NULL, d);
   for (int i = 0; !st && i < r->neffectors; i++) st = hq_aircraft_set_effectiveness(&ac, r->effector[i], r->k, d);
   if (st) return st;
   /* the search's own run: the same trim (anew from the automatic guess) and the loop signs it used */

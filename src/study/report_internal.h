@@ -107,7 +107,7 @@ void hq_report_case_label(const hq_analysis *a, const hq_analysis_point *p, char
 /* The check that decides a cell: the one that failed first, or when met the one with the smallest
  * margin against its limit (relative to the limit's size); -1 when there is no check. */
 int hq_report_deciding_check(const hq_manoeuvre_result *r);
-/* A check's value in its printed unit (deg for "deg", else SI). */
+/* A check's value in its printed unit (hq_manoeuvre_check_scale: deg for "deg" and "deg/s", else SI). */
 double hq_report_check_value(const hq_manoeuvre_check *c, double v);
 /* The difference in % of a required deflection against the reference dataset's (the last listed:
  * 100 (|d| - |d_ref|) / |d_ref|); NAN when the reference is under 0.1 deg. */

@@ -55,7 +55,7 @@ int hq_report_deciding_check(const hq_manoeuvre_result *r)
 
 double hq_report_check_value(const hq_manoeuvre_check *c, double v)
 {
-  return strcmp(c->unit, "deg") == 0 ? v * HQ_REPORT_DEG : v;
+  return v * hq_manoeuvre_check_scale(c);
 }
 
 double hq_report_deflection_difference(double d, double d_ref)

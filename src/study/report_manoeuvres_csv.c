@@ -65,7 +65,7 @@ hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep)
     number(f, c->cas);
     number(f, c->mach);
     number(f, c->alpha * HQ_REPORT_DEG);
-    number(f, hq_study_point_stall_speed(s, c->point));
+    number(f, c->v_stall);
     for (int e = 0; e < m->neffectors; e++) {
       if (c->flown) {
         number(f, r->max_deflection[e] * HQ_REPORT_DEG);

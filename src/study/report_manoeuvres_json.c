@@ -88,7 +88,7 @@ static void cell_json(hq_json *j, const hq_analysis *a, const hq_study *s, const
   hq_json_key(j, "manoeuvre"); hq_json_string(j, a->manoeuvres[c->manoeuvre].type->name);
   hq_json_key(j, "flown"); hq_json_bool(j, c->flown);
   hq_json_key(j, "reason"); hq_json_string(j, c->message);
-  hq_json_key(j, "v_stall"); hq_json_quantity(j, hq_study_point_stall_speed(s, c->point), "m/s");
+  hq_json_key(j, "v_stall"); hq_json_quantity(j, c->v_stall, "m/s");
   hq_json_key(j, "trim");
   hq_json_begin_object_inline(j);
   hq_json_key(j, "tas"); hq_json_quantity(j, c->vt, "m/s");

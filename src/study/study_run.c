@@ -148,7 +148,6 @@ void hq_study_free(hq_study *s)
   free(s->points);
   free(s->results);
   free(s->stall);
-  free(s->point_stall);
   free(s->cells);
   free(s->searches);
   free(s->needs);

@@ -48,7 +48,7 @@ static void print_result(const hq_manoeuvre_result *r)
   printf("\n");
   for (int i = 0; i < r->nchecks; i++) {
     const hq_manoeuvre_check *c = &r->check[i];
-    double k = strcmp(c->unit, "deg") == 0 ? 1 / DEG : 1;
+    double k = hq_manoeuvre_check_scale(c);
     printf("  %-22s value %9.4f %s, limit %9.4f, margin %9.4f %s\n", c->name, c->value * k, c->unit, c->limit * k,
            c->margin * k, c->met ? "" : "(not met)");
   }

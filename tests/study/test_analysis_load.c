@@ -97,7 +97,7 @@ int main(void)
   CHECK(a != NULL);
   if (!a) { fprintf(stderr, "%s:%d:%d %s\n", d.file, d.line, d.column, d.message); CHECK_DONE(); }
   CHECK(hq_analysis_points(a, &p, &n, &d) == HQ_OK);
-  CHECK(a->nconditions == 8 && n == 16 && a->nmanoeuvres == 6);
+  CHECK(a->nconditions == 8 && n == 16 && a->nmanoeuvres == 11 && a->manoeuvres[3].nconditions == 1);
   CHECK_STR(p[0].id, "M 0.20 MLW flap 40 deg MLW_forw0 vlm");
   CHECK(fabs(a->manoeuvre_settings.gains.kp_bank - 5000 * M_PI / 180) < 1e-9 && a->manoeuvre_settings.settle == 60);
   free(p);

@@ -23,6 +23,7 @@ typedef struct {
   int flown;                   /* trimmed and flown: result holds the verdict */
   char message[600];           /* not flown: why (not trimmable, or the manoeuvre cannot be flown there) */
   double vt, mach, cas, alpha; /* the trim the manoeuvre starts from (SI) */
+  double v_stall;              /* m/s: the stall speed its target is a multiple of, NAN when at the condition's */
   hq_manoeuvre_result result;
   int evaluations;             /* model evaluations of the cell's trim and run */
 } hq_study_cell;

@@ -124,9 +124,8 @@ typedef struct {
   int npoints;
   hq_analysis_point *points;
   hq_point_result *results;
-  int nstall;                /* stall_speed (or manoeuvres): one per distinct mass case x dataset x configuration */
+  int nstall;                /* stall_speed: one per distinct mass case x dataset x configuration */
   hq_study_stall *stall;
-  int *point_stall;          /* per point: its configuration's index into stall (NULL without stall cases) */
   int ncells, nsearches, nneeds;   /* manoeuvres (hqkit/study/manoeuvres.h) */
   hq_study_cell *cells;
   hq_study_search *searches;
@@ -138,12 +137,11 @@ typedef struct {
  * study's trim inputs. */
 hq_status hq_study_point_setup(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_trim_target *t,
                                hq_diag *d);
-/* The lowest trimmable speed of a point's configuration (TAS, m/s), or NAN when none was found. */
-double hq_study_point_stall_speed(const hq_study *s, int point);
-/* The trim target at which manoeuvre m of the analysis is flown at point `point` (aircraft ac,
- * the point's own target tp). */
-hq_status hq_study_manoeuvre_target(const hq_analysis *a, const hq_study *s, int point, int m, const hq_aircraft *ac,
-                                    const hq_trim_target *tp, hq_trim_target *out, hq_diag *d);
+/* The trim target at which manoeuvre m of the analysis is flown on aircraft ac from a point's own
+ * target tp: hq_manoeuvre_target (the condition's, or a multiple of the lowest speed at which ac
+ * trims it); *v_stall (may be NULL) that speed or NAN. HQ_ENUMERIC when that speed cannot be found. */
+hq_status hq_study_manoeuvre_target(const hq_analysis *a, int m, const hq_aircraft *ac, const hq_trim_target *tp,
+                                    hq_trim_target *out, double *v_stall, hq_diag *d);
 /* One cell, one search, one sizing run (each fills only its own slot; a manoeuvre that cannot be
  * trimmed or flown at its point is a result with its reason). Errors: HQ_ENOMEM, HQ_EINTERNAL. */
 hq_status hq_study_cell_run(const hq_analysis *a, const hq_study *s, hq_study_cell *c, hq_diag *d);
@@ -151,8 +149,7 @@ hq_status hq_study_search_run(const hq_analysis *a, const hq_study *s, hq_study_
 hq_status hq_study_sizing_run_fly(const hq_analysis *a, const hq_study *s, hq_study_need *n, hq_diag *d);
 
 /* The configurations of the study's points (distinct mass case, CG, dataset, configuration in
- * point order), with the start speed of each search; s->stall and s->point_stall are allocated
- * here, when the analysis asks for stall speeds or has manoeuvres. */
+ * point order), with the start speed of each search; s->stall is allocated here. */
 hq_status hq_study_stall_cases(const hq_analysis *a, hq_study *s, hq_diag *d);
 /* One stall search (fills st from its case fields). Failures are results (found = 0). */
 hq_status hq_study_stall_run(const hq_analysis *a, hq_study_stall *st, hq_diag *d);
