@@ -39,6 +39,8 @@ static void settings_json(hq_json *j, const hq_analysis *a)
   hq_json_key(j, "kd_path"); hq_json_quantity(j, s->kd_path, "rad*s/rad");
   hq_json_key(j, "kp_speed"); hq_json_quantity(j, s->kp_speed, "s/m");
   hq_json_key(j, "kd_speed"); hq_json_quantity(j, s->kd_speed, "s^2/m");
+  hq_json_key(j, "kp_pitch"); hq_json_quantity(j, s->kp_pitch, "1/s");
+  hq_json_key(j, "ki_pitch"); hq_json_quantity(j, s->ki_pitch, "1/s^2");
   hq_json_key(j, "heading"); hq_json_quantity(j, s->heading_gain, "rad/rad");
   hq_json_end_object(j);
   hq_json_key(j, "dt"); hq_json_quantity(j, s->dt, "s");
