@@ -130,3 +130,4 @@ hq_status hq_study_stall_run(const hq_analysis *a, hq_study_stall *c, hq_diag *d
   free(r);
   return HQ_OK;
 }
+
