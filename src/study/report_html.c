@@ -22,6 +22,14 @@ void hq_report_html_row(FILE *f, const hq_report_row *r, int header)
   fputs("</tr>\n", f);
 }
 
+void hq_report_html_begin(FILE *f, const char *title, const char *name)
+{
+  fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>%s: %s</title>\n"
+             "<style>body{font-family:sans-serif;margin:2em;max-width:1600px}table{border-collapse:collapse;font-size:12px}"
+             "td,th{border:1px solid #bbb;padding:2px 6px;text-align:left}th{background:#eee}figure{margin:1em 0}</style>\n"
+             "</head><body>\n<h1>%s: %s</h1>\n", title, name, title, name);
+}
+
 void hq_report_html_heading(FILE *f, const char *text) { fprintf(f, "<h2>%s</h2>\n", text); }
 
 void hq_report_html_paragraph(FILE *f, const char *text) { fprintf(f, "<p>%s</p>\n", text); }
@@ -30,10 +38,7 @@ hq_status hq_report_write_html(FILE *f, const hq_report *rep)
 {
   const hq_analysis *a = rep->a;
   const hq_report_figures *figs = rep->figures;
-  fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>HQ-Level table: %s</title>\n"
-             "<style>body{font-family:sans-serif;margin:2em;max-width:1600px}table{border-collapse:collapse;font-size:12px}"
-             "td,th{border:1px solid #bbb;padding:2px 6px;text-align:left}th{background:#eee}figure{margin:1em 0}</style>\n"
-             "</head><body>\n<h1>HQ-Level table: %s</h1>\n", a->name, a->name);
+  hq_report_html_begin(f, "HQ-Level table", a->name);
   hq_report_write_sections(f, a, rep->s, 1);
   for (int k = 0; figs && k < figs->n; k++) {
     const hq_report_figure *g = &figs->fig[k];

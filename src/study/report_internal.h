@@ -57,6 +57,8 @@ void hq_report_markdown_row(FILE *f, const hq_report_row *r, int header);
 void hq_report_markdown_heading(FILE *f, const char *text);
 void hq_report_markdown_paragraph(FILE *f, const char *text);
 void hq_report_html_row(FILE *f, const hq_report_row *r, int header);
+/* An HTML report's head (its style) and its h1, "title: name". */
+void hq_report_html_begin(FILE *f, const char *title, const char *name);
 void hq_report_html_heading(FILE *f, const char *text);
 void hq_report_html_paragraph(FILE *f, const char *text);
 

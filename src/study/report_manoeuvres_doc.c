@@ -21,11 +21,7 @@ hq_status hq_report_write_manoeuvres_html(FILE *f, const hq_report *rep)
 {
   const hq_analysis *a = rep->a;
   const hq_report_figures *figs = rep->figures;
-  fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Manoeuvres and minimum control "
-             "authority: %s</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1600px}"
-             "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #bbb;padding:2px 6px;text-align:left}"
-             "th{background:#eee}figure{margin:1em 0}</style>\n</head><body>\n<h1>Manoeuvres and minimum control authority: "
-             "%s</h1>\n", a->name, a->name);
+  hq_report_html_begin(f, "Manoeuvres and minimum control authority", a->name);
   hq_report_write_manoeuvre_sections(f, a, rep->s, 1);
   if (figs && figs->n) hq_report_heading(f, 1, "Figures");
   for (int k = 0; figs && k < figs->n; k++) {
