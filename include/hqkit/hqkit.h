@@ -8,6 +8,7 @@
 #include "hqkit/atmos.h"
 #include "hqkit/model.h"
 #include "hqkit/dynamics.h"
+#include "hqkit/allocation.h"
 #include "hqkit/trim.h"
 #include "hqkit/linear.h"
 #include "hqkit/hq.h"
