@@ -1,2 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 hq_test(test_wls_reference SOURCES test_wls_reference.c LIBS hq_allocation)
+hq_test(test_rpi_comparison SOURCES test_rpi_comparison.c LIBS hq_allocation)
+hq_test(test_alloc_bad_input SOURCES test_alloc_bad_input.c LIBS hq_allocation)

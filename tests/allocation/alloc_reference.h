@@ -9,7 +9,7 @@
  *  2. a polish: the free variables' least squares solved exactly by a full Householder QR of
  *     the stacked (3 + m) x nf columns (not the library's reduction to 3 columns), the set
  *     corrected until the point is feasible and every held variable's multiplier is >= 0.
- * The random cases of the tests come from here too (xorshift64*, reproducible). */
+ */
 #ifndef HQKIT_TESTS_ALLOC_REFERENCE_H
 #define HQKIT_TESTS_ALLOC_REFERENCE_H
 
@@ -17,27 +17,9 @@
 #include <stdint.h>
 #include <string.h>
 
-#define REF_MAXM 32
-#define REF_ROWS (3 + REF_MAXM)
+#include "alloc_random.h"
 
 typedef long double ld;
-
-typedef struct {
-  int m;
-  double B[3 * REF_MAXM], v[3], lo[REF_MAXM], hi[REF_MAXM], ud[REF_MAXM], wv[3], wu[REF_MAXM], gamma;
-  double uf[REF_MAXM]; /* the feasible point an attainable demand was made from */
-} ref_case;
-
-/* ---- random numbers ---- */
-static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
-static double urand(void) /* [0, 1) */
-{
-  rng_state ^= rng_state >> 12;
-  rng_state ^= rng_state << 25;
-  rng_state ^= rng_state >> 27;
-  return (double)((rng_state * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
-}
-static double uniform(double a, double b) { return a + (b - a) * urand(); }
 
 /* ---- the stacked problem ---- */
 static void ref_stack(const ref_case *c, ld A[REF_ROWS][REF_MAXM], ld b[REF_ROWS])
