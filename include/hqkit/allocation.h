@@ -127,6 +127,54 @@ hq_status hq_alloc_wls(hq_allocator *a, const hq_alloc_problem *p, double *u, hq
  * the free surfaces lose rank). HQ_OK, or HQ_EUSAGE for a bad problem. */
 hq_status hq_alloc_rpi(const hq_alloc_problem *p, double *u, hq_alloc_info *info, hq_diag *d);
 
+/* ---- the control-law type --------------------------------------------------------------- */
+
+/* The allocation law for the aircraft's control-law slot (hq_aircraft_set_control_law). Virtual
+ * commands from the pilot inputs: the roll, pitch and yaw moment coefficients that the model's
+ * own mixing of the inputs would have produced on the law's effectors, v = B_in G_in u (G the
+ * mixing gains, hq_effector.gain), with a FIXED B given as parameters (not re-derived from the
+ * state at each call: hq_allocation_effectiveness fills it from the model's tables at an
+ * operating point, e.g. a trim). v is then allocated onto the law's effectors (any subset of
+ * the model's, each within its stops and, with dt > 0 and a state given, within its rate limit
+ * over dt from the actuator's position) by WLS or RPI. Effectors outside the law's set keep the
+ * model's mixing; a surface in the set with umin = umax (a stop pair made equal by the caller
+ * through its box) is how a locked surface is flown. The law reads the state only (actuator
+ * positions: the rate box and the warm start, the surfaces on a bound of their box starting in
+ * the working set), keeps nothing between calls (its allocator lives on the stack), and so is
+ * re-entrant. Non-finite pilot inputs give non-finite commands for the law's effectors, as the
+ * mixing would. */
+typedef struct {
+  int neffectors;                         /* the law's effectors, 1..; 0: every effector of the model */
+  int effector[HQ_AC_MAX_EFFECTORS];      /* their indices in the model */
+  double B[HQ_ALLOC_NAXES][HQ_AC_MAX_EFFECTORS]; /* Cl, Cm, Cn (body axes, about the CG) per rad of
+                                           * each model effector: hq_allocation_effectiveness */
+  double ud[HQ_AC_MAX_EFFECTORS];         /* preferred deflection per model effector, rad (0) */
+  double wu[HQ_AC_MAX_EFFECTORS];         /* weight per model effector (0: 1) */
+  double wv[HQ_ALLOC_NAXES];              /* axis weights (0: 1 / the largest |B| of the axis over
+                                           * the law's effectors, the axes scaled to order one) */
+  double gamma;                           /* 0: HQ_ALLOCATION_LAW_GAMMA */
+  double dt;                              /* rate-limit horizon, s (0: position limits only) */
+  int rpi;                                /* 1: the redistributed pseudo-inverse instead of WLS */
+} hq_allocation_law_params;
+
+/* The law's gamma: with the axes scaled to order one, a moment error about 1e-10 of the
+ * demand (the solver keeps its accuracy there: tests/allocation at 1e14). */
+#define HQ_ALLOCATION_LAW_GAMMA 1e10
+
+extern const hq_control_law_type *const hq_control_allocation;
+
+/* Params with every effector of the aircraft's model, B from the model at the state x with the
+ * pilot inputs u (hq_allocation_effectiveness), the defaults elsewhere. */
+hq_status hq_allocation_law_params_init(hq_allocation_law_params *p, const hq_aircraft *ac, const double *x,
+                                        const double *u, hq_diag *d);
+
+/* B[a][k]: d(Cl, Cm, Cn)/d(deflection k), body axes about the CG, by central differences of
+ * 1e-4 rad of the aircraft's aerodynamics at the state x (its air data; deflections from x's
+ * actuator states, or the commands of u through the aircraft's law for an effector without
+ * one). */
+hq_status hq_allocation_effectiveness(const hq_aircraft *ac, const double *x, const double *u,
+                                      double B[HQ_ALLOC_NAXES][HQ_AC_MAX_EFFECTORS], hq_diag *d);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,3 +2,4 @@
 hq_test(test_wls_reference SOURCES test_wls_reference.c LIBS hq_allocation)
 hq_test(test_rpi_comparison SOURCES test_rpi_comparison.c LIBS hq_allocation)
 hq_test(test_alloc_bad_input SOURCES test_alloc_bad_input.c LIBS hq_allocation)
+hq_test(test_allocation_law SOURCES test_allocation_law.c LIBS hq_allocation hq_sim hq_trim)
