@@ -48,10 +48,12 @@ static void apply(const double *vtail, int vs, double tau, double *y, int ys, in
  * the direct difference rho_d = R'y - r in its complement: rho = rho_d + z with z the
  * minimum-norm solution of R z = -y - R rho_d, by a QR of R' (3 x k) whose negligible pivots
  * (rank below k: B_F with zero or parallel rows) are left out. */
-static void residual_of(int k, const double *Ct, const double y[HQ_ALLOC_NAXES], const double r[HQ_ALLOC_NAXES],
-                        double rho[HQ_ALLOC_NAXES])
+void hq_alloc_free_residual(const hq_alloc_free_factors *ff, double rho[HQ_ALLOC_NAXES])
 {
   enum { N = HQ_ALLOC_NAXES };
+  const int k = ff->k < 0 ? 0 : ff->k;
+  const double *y = ff->y, *r = ff->r, *Ct = &ff->R[0][0];
+  if (ff->k < 0) { rho[0] = rho[1] = rho[2] = 0; return; }
   double rd[N], e[N], T[N][N] = {{0}}, big = 0;
   for (int a = 0; a < N; a++) {
     double t = -r[a];
@@ -59,7 +61,7 @@ static void residual_of(int k, const double *Ct, const double y[HQ_ALLOC_NAXES],
     rd[a] = t;
     for (int c = 0; c < k; c++) {
       T[a][c] = c <= a ? Ct[c * N + a] : 0.0; /* R' */
-      big = fmax(big, fabs(T[a][c]));
+      if (fabs(T[a][c]) > big) big = fabs(T[a][c]);
     }
   }
   for (int c = 0; c < k; c++) {
@@ -83,14 +85,14 @@ static void residual_of(int k, const double *Ct, const double y[HQ_ALLOC_NAXES],
   for (int a = 0; a < N; a++) rho[a] = rd[a] + z[a];
 }
 
-int hq_alloc_free_solve(int nf, double *Ct, const double r[HQ_ALLOC_NAXES], double *q, double *rho, int exact)
+int hq_alloc_free_solve(int nf, double *Ct, const double r[HQ_ALLOC_NAXES], double *q, hq_alloc_free_factors *ff, int exact)
 {
   enum { N = HQ_ALLOC_NAXES };
-  if (nf <= 0) {
-    if (rho)
-      for (int a = 0; a < HQ_ALLOC_NAXES; a++) rho[a] = -r[a];
-    return 0;
+  if (ff) {
+    ff->k = 0;
+    for (int a = 0; a < HQ_ALLOC_NAXES; a++) ff->r[a] = r[a], ff->y[a] = 0;
   }
+  if (nf <= 0) return 0;
   const int k = nf < N ? nf : N;
   double tau[N];
   /* QR of Ct (nf x 3): reflector c on column c, rows c..nf-1 */
@@ -104,7 +106,8 @@ int hq_alloc_free_solve(int nf, double *Ct, const double r[HQ_ALLOC_NAXES], doub
   if (exact && k == N) {
     double big = 0;
     for (int c = 0; c < N; c++)
-      for (int j = c; j < N; j++) big = fmax(big, fabs(Ct[c * N + j]));
+      for (int j = c; j < N; j++)
+        if (fabs(Ct[c * N + j]) > big) big = fabs(Ct[c * N + j]);
     int full = big > 0;
     for (int c = 0; c < N; c++) full = full && fabs(Ct[c * N + c]) > 1e-12 * big;
     if (full) {
@@ -136,9 +139,11 @@ int hq_alloc_free_solve(int nf, double *Ct, const double r[HQ_ALLOC_NAXES], doub
       y[c] = t / M[c][c];
     }
   }
-  if (rho) {
-    if (took_exact) rho[0] = rho[1] = rho[2] = 0;
-    else residual_of(k, Ct, y, r, rho);
+  if (ff) {
+    ff->k = took_exact ? -1 : k;
+    for (int c = 0; c < k; c++)
+      for (int a = 0; a < N; a++) ff->R[c][a] = Ct[c * N + a];
+    for (int a = 0; a < N; a++) ff->y[a] = y[a];
   }
   /* q = Q [y; 0] = H_0 H_1 ... H_{k-1} [y; 0] */
   for (int j = 0; j < nf; j++) q[j] = j < k ? y[j] : 0.0;
@@ -146,26 +151,41 @@ int hq_alloc_free_solve(int nf, double *Ct, const double r[HQ_ALLOC_NAXES], doub
   return took_exact;
 }
 
-int hq_alloc_free_optimum(const hq_alloc_problem *p, double s, const int *free, int nf, const double *u, double *uopt,
-                          double *rho, int exact)
+void hq_alloc_prepare(const hq_alloc_problem *p, hq_alloc_prepared *q)
+{
+  const int m = p->m;
+  const double s = sqrt(hq_alloc_gamma(p));
+  for (int a = 0; a < HQ_ALLOC_NAXES; a++) q->swv[a] = s * hq_alloc_wv(p, a);
+  for (int i = 0; i < m; i++) {
+    q->wu[i] = hq_alloc_wu(p, i);
+    q->ud[i] = hq_alloc_ud(p, i);
+    double inv = 1.0 / q->wu[i];
+    for (int a = 0; a < HQ_ALLOC_NAXES; a++) q->col[i][a] = q->swv[a] * p->B[a * m + i] * inv;
+  }
+}
+
+int hq_alloc_free_optimum(const hq_alloc_problem *p, const hq_alloc_prepared *pp, const int *free, int nf, const double *u,
+                          double *uopt, hq_alloc_free_factors *ff, int exact)
 {
   const int m = p->m;
   double Ct[HQ_ALLOC_MAX * HQ_ALLOC_NAXES], r[HQ_ALLOC_NAXES], q[HQ_ALLOC_MAX];
-  /* the demand left for the free surfaces about their preferred deflections: v - B_A u_A - B_F ud_F */
-  int isfree[HQ_ALLOC_MAX] = {0};
-  for (int j = 0; j < nf; j++) isfree[free[j]] = 1;
+  /* the demand left for the free surfaces about their preferred deflections: v - B_A u_A - B_F ud_F,
+   * as u with the free surfaces at u_d */
+  double w[HQ_ALLOC_MAX];
+  for (int i = 0; i < m; i++) w[i] = u[i];
+  for (int j = 0; j < nf; j++) w[free[j]] = pp->ud[free[j]];
   for (int a = 0; a < HQ_ALLOC_NAXES; a++) {
-    double t = p->v[a];
     const double *Ba = &p->B[a * m];
-    for (int i = 0; i < m; i++) t -= Ba[i] * (isfree[i] ? hq_alloc_ud(p, i) : u[i]);
-    double w = s * hq_alloc_wv(p, a);
-    r[a] = w * t;
-    for (int j = 0; j < nf; j++) Ct[j * HQ_ALLOC_NAXES + a] = w * Ba[free[j]] / hq_alloc_wu(p, free[j]);
+    double s = p->v[a];
+    for (int i = 0; i < m; i++) s -= Ba[i] * w[i];
+    r[a] = pp->swv[a] * s;
   }
-  int took = hq_alloc_free_solve(nf, Ct, r, q, rho, exact);
+  for (int j = 0; j < nf; j++)
+    for (int a = 0; a < HQ_ALLOC_NAXES; a++) Ct[j * HQ_ALLOC_NAXES + a] = pp->col[free[j]][a];
+  int took = hq_alloc_free_solve(nf, Ct, r, q, ff, exact);
   for (int j = 0; j < nf; j++) {
     int i = free[j];
-    uopt[i] = hq_alloc_ud(p, i) + q[j] / hq_alloc_wu(p, i);
+    uopt[i] = pp->ud[i] + q[j] / pp->wu[i];
   }
   return took;
 }

@@ -22,7 +22,8 @@ hq_status hq_alloc_rpi(const hq_alloc_problem *p, double *u_out, hq_alloc_info *
   hq_status st = hq_alloc_check(p, d);
   if (st) return st;
   const int m = p->m;
-  const double s = sqrt(hq_alloc_gamma(p));
+  hq_alloc_prepared pp;
+  hq_alloc_prepare(p, &pp);
   const double *lo = p->umin, *hi = p->umax;
   double u[HQ_ALLOC_MAX], uopt[HQ_ALLOC_MAX];
   int free[HQ_ALLOC_MAX], nf = 0;
@@ -33,7 +34,7 @@ hq_status hq_alloc_rpi(const hq_alloc_problem *p, double *u_out, hq_alloc_info *
   int iter = 0;
   while (nf > 0) {
     iter++;
-    hq_alloc_free_optimum(p, s, free, nf, u, uopt, NULL, 1);
+    hq_alloc_free_optimum(p, &pp, free, nf, u, uopt, NULL, 1);
     int keep = 0;
     for (int j = 0; j < nf; j++) {
       int i = free[j];

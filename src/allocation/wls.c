@@ -24,18 +24,17 @@
  * g_i / wu_i = wu_i (u_i - u_d,i) + c_i' rho, c_i = s W_v B_i / wu_i and rho = s W_v (B u - v) as
  * the free problem gave it (accurate at any gamma). The most negative one beyond its rounding
  * tolerance, or -1 when there is none (optimal). */
-static int most_negative(const hq_alloc_problem *p, double s, const signed char *ws, const signed char *keep,
-                         const double *u, const double rho[HQ_ALLOC_NAXES])
+static int most_negative(const hq_alloc_problem *p, const hq_alloc_prepared *pp, const signed char *ws,
+                         const signed char *keep, const double *u, const double rho[HQ_ALLOC_NAXES])
 {
   const int m = p->m;
   int worst = -1;
   double wl = 0;
   for (int i = 0; i < m; i++) {
     if (!ws[i] || keep[i] || p->umin[i] == p->umax[i]) continue;
-    double wu = hq_alloc_wu(p, i);
-    double g = wu * (u[i] - hq_alloc_ud(p, i)), size = fabs(g);
+    double g = pp->wu[i] * (u[i] - pp->ud[i]), size = fabs(g);
     for (int a = 0; a < HQ_ALLOC_NAXES; a++) {
-      double t = s * hq_alloc_wv(p, a) * p->B[a * m + i] / wu * rho[a];
+      double t = pp->col[i][a] * rho[a];
       g += t;
       size += fabs(t);
     }
@@ -53,7 +52,8 @@ hq_status hq_alloc_wls(hq_allocator *al, const hq_alloc_problem *p, double *u_ou
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "allocation: the allocator is for %d surfaces, the problem has %d",
                        al ? al->m : 0, p->m);
   const int m = p->m;
-  const double gamma = hq_alloc_gamma(p), s = sqrt(gamma);
+  hq_alloc_prepared pp;
+  hq_alloc_prepare(p, &pp);
   const int max_iter = p->max_iter > 0 ? p->max_iter : HQ_ALLOC_ITER_DEFAULT;
   const double *lo = p->umin, *hi = p->umax;
   signed char ws[HQ_ALLOC_MAX], keep[HQ_ALLOC_MAX] = {0};
@@ -63,7 +63,7 @@ hq_status hq_alloc_wls(hq_allocator *al, const hq_alloc_problem *p, double *u_ou
   /* start: the held surfaces on their bounds, the others where they were (or u_d), in the box */
   for (int i = 0; i < m; i++) {
     ws[i] = al->warm ? al->ws[i] : 0;
-    double u0 = al->warm && isfinite(al->u[i]) ? al->u[i] : hq_alloc_ud(p, i);
+    double u0 = al->warm && isfinite(al->u[i]) ? al->u[i] : pp.ud[i];
     if (lo[i] == hi[i]) ws[i] = 1;
     u[i] = ws[i] > 0 ? hi[i] : ws[i] < 0 ? lo[i] : u0 < lo[i] ? lo[i] : u0 > hi[i] ? hi[i] : u0;
   }
@@ -74,8 +74,8 @@ hq_status hq_alloc_wls(hq_allocator *al, const hq_alloc_problem *p, double *u_ou
     for (int i = 0; i < m; i++)
       if (!ws[i]) free[nf++] = i;
     iter++;
-    double rho[HQ_ALLOC_NAXES];
-    hq_alloc_free_optimum(p, s, free, nf, u, uopt, rho, 0);
+    hq_alloc_free_factors ff;
+    hq_alloc_free_optimum(p, &pp, free, nf, u, uopt, &ff, 0);
     /* the step towards the free optimum, as far as the box allows */
     double alpha = 1;
     int block = -1;
@@ -92,7 +92,9 @@ hq_status hq_alloc_wls(hq_allocator *al, const hq_alloc_problem *p, double *u_ou
     }
     if (block < 0) {
       for (int j = 0; j < nf; j++) u[free[j]] = uopt[free[j]];
-      int i = most_negative(p, s, ws, keep, u, rho);
+      double rho[HQ_ALLOC_NAXES];
+      hq_alloc_free_residual(&ff, rho);
+      int i = most_negative(p, &pp, ws, keep, u, rho);
       if (i < 0) { converged = 1; break; }
       ws[i] = 0;
       released = i;
