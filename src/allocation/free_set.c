@@ -54,7 +54,7 @@ void hq_alloc_free_residual(const hq_alloc_free_factors *ff, double rho[HQ_ALLOC
   const int k = ff->k < 0 ? 0 : ff->k;
   const double *y = ff->y, *r = ff->r, *Ct = &ff->R[0][0];
   if (ff->k < 0) { rho[0] = rho[1] = rho[2] = 0; return; }
-  double rd[N], e[N], T[N][N] = {{0}}, big = 0;
+  double rd[N], e[N], T[N + 1][N] = {{0}}, big = 0; /* a row past the end: the last reflector's empty tail */
   for (int a = 0; a < N; a++) {
     double t = -r[a];
     for (int c = 0; c < k && c <= a; c++) t += Ct[c * N + a] * y[c];
