@@ -12,7 +12,10 @@
  * order filter of time constant tau_d, one state of the pilot's per such loop. sign (+1 or -1)
  * makes the loop stabilizing: the sign of the input's effect on the roll acceleration (bank), on
  * the sideslip (minus the yaw acceleration), on the pitch acceleration (flight path) or on the
- * speed's rate (airspeed), found at alloc from the model at the operating point. The input is kept within its range (hq_pilot_input min, max); a loop at that range is
+ * speed's rate (airspeed), found at alloc from the model at the operating point. The flight path
+ * is held through the load factor: its loop asks the load factor that turns the path at
+ * kp e - kd gamma' at the present bank (cos(gamma) / cos(phi) plus that turn) of a load-factor loop
+ * on the same input, so a bank needs no pull from the path's error. The input is kept within its range (hq_pilot_input min, max); a loop at that range is
  * saturated (hq_pilot_saturation reads it from a history). */
 #ifndef HQKIT_MANOEUVRE_H
 #define HQKIT_MANOEUVRE_H
@@ -50,6 +53,9 @@ typedef struct {
   double ki;                  /* input per unit integrated error: rad per rad s; 0: none (no steady error
                                  where the aircraft's own response would leave one; not integrated while
                                  the input is at its range and the error pushes it further) */
+  double kp_inner, ki_inner;  /* flight path: the load-factor loop it commands, as HQ_PILOT_LOAD_FACTOR's
+                                 kp and ki (the path loop's kp is then the path's rate per rad of error,
+                                 1/s, and kd per its rate) */
   double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
   int sign;                   /* +1 or -1: the loop's sign as given; 0: found from the model at alloc */
@@ -80,7 +86,8 @@ void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd, double 
 /* No loop: direct law on every axis. */
 void hq_pilot_settings_init(hq_pilot_settings *s);
 /* Add a loop holding `holds` at `reference` with input `input`: the method's gains for bank
- * and sideslip, for flight path 1 rad/rad and 0.5 rad/(rad/s), for airspeed 0.1 per m/s and
+ * and sideslip, for flight path 2 1/s and 0.5 through a load-factor loop of 6 1/s and 4 1/s^2
+ * (the kp_inner and ki_inner below), for airspeed 0.1 per m/s and
  * 0.2 per m/s^2 (engineering defaults found on the F-16, not the method's), tau_d 0.05 s.
  * HQ_EUSAGE when there are HQ_PILOT_MAX_LOOPS already or the name is too long. */
 hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const char *input, double reference,
@@ -122,7 +129,9 @@ double hq_pilot_saturation_start(const hq_pilot *p, int k, const hq_sim_history 
 typedef struct {
   char roll[HQ_NAME_MAX], yaw[HQ_NAME_MAX], pitch[HQ_NAME_MAX], thrust[HQ_NAME_MAX]; /* "aileron", ... */
   hq_pilot_gains gains;       /* bank and sideslip loops: the method's by default */
-  double kp_path, kd_path;    /* flight-path loop (pitch input), rad/rad and rad/(rad/s) */
+  double kp_path, kd_path;    /* flight-path loop (pitch input): the path's rate commanded per rad of path
+                                 error (1/s) and per its rate (rad/rad), flown through the load-factor loop
+                                 with kp_pitch and ki_pitch */
   double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
   double kp_pitch, ki_pitch;  /* pitch-rate and load-factor loops (pitch input), rad/(rad/s) and rad/rad */
   double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */

@@ -182,7 +182,9 @@ hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v
   switch (v) {
   case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank; break;
   case HQ_PILOT_SIDESLIP: l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip; break;
-  case HQ_PILOT_FLIGHT_PATH: l->kp = s->kp_path, l->kd = s->kd_path; break;
+  case HQ_PILOT_FLIGHT_PATH:
+    l->kp = s->kp_path, l->kd = s->kd_path, l->kp_inner = s->kp_pitch, l->ki_inner = s->ki_pitch;
+    break;
   case HQ_PILOT_AIRSPEED: l->kp = s->kp_speed, l->kd = s->kd_speed; break;
   default: l->kp = s->kp_pitch, l->kd = 0, l->ki = s->ki_pitch; break;
   }

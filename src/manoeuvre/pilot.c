@@ -20,6 +20,11 @@ static const double default_tau_d = 0.05; /* s: a tenth of the Dutch roll's peri
  * (tests/manoeuvre) */
 #define PITCH_KP 6.0
 #define PITCH_KI 4.0
+/* the flight path's own loop: the path's rate commanded per rad of path error (1/s) and per its
+ * rate, a path time constant of 0.5 s outside the load-factor loop (1 1/s leaves the F-16's
+ * coordinated turn a +-0.005 g pitch oscillation, 2 1/s +-0.001 g) */
+#define PATH_KP 2.0
+#define PATH_KD 0.5
 
 struct hq_pilot {
   hq_pilot_settings set;
@@ -36,11 +41,11 @@ struct hq_pilot {
 
 static const char *const variable_names[HQ_PILOT_NVARIABLES] = {"bank angle", "sideslip", "flight path", "airspeed",
                                                                   "pitch rate", "load factor"};
-/* engineering defaults for the loops the method does not have (elevator rad per rad of flight
- * path, throttle per m/s): chosen on the F-16 at its nominal trim (models/f16), where 2 and 1 for
- * the flight path already diverge with the phugoid; other aircraft give their own */
+/* engineering defaults for the loops the method does not have (the flight path's rate per path
+ * error, throttle per m/s): chosen on the F-16 at its nominal trim (models/f16) and the Flying-V;
+ * other aircraft give their own */
 static const struct { double kp, kd, ki; } extra_gains[HQ_PILOT_NVARIABLES] = {
-  [HQ_PILOT_FLIGHT_PATH] = {1.0, 0.5, 0}, [HQ_PILOT_AIRSPEED] = {0.1, 0.2, 0},
+  [HQ_PILOT_FLIGHT_PATH] = {PATH_KP, PATH_KD, 0}, [HQ_PILOT_AIRSPEED] = {0.1, 0.2, 0},
   [HQ_PILOT_PITCH_RATE] = {PITCH_KP, 0, PITCH_KI}, [HQ_PILOT_LOAD_FACTOR] = {PITCH_KP, 0, PITCH_KI}};
 
 void hq_pilot_settings_init(hq_pilot_settings *s) { memset(s, 0, sizeof *s); }
@@ -66,6 +71,7 @@ hq_status hq_pilot_add_loop(hq_pilot_settings *s, hq_pilot_variable holds, const
   l->holds = holds;
   snprintf(l->input, sizeof l->input, "%s", input);
   hq_pilot_default_gains(holds, &l->kp, &l->kd, &l->ki);
+  if (holds == HQ_PILOT_FLIGHT_PATH) l->kp_inner = PITCH_KP, l->ki_inner = PITCH_KI;
   l->tau_d = default_tau_d;
   l->reference = reference;
   l->change.shape = HQ_SIM_STEP;
@@ -90,7 +96,8 @@ static hq_status check_loop(const hq_aircraft *ac, const hq_pilot_loop *l, int k
 {
   if ((unsigned)l->holds >= HQ_PILOT_NVARIABLES) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: unknown variable", k + 1);
   const char *what = variable_names[l->holds];
-  if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)) || !(l->ki >= 0 && isfinite(l->ki)))
+  if (!(l->kp >= 0 && isfinite(l->kp)) || !(l->kd >= 0 && isfinite(l->kd)) || !(l->ki >= 0 && isfinite(l->ki)) ||
+      !(l->kp_inner >= 0 && isfinite(l->kp_inner)) || !(l->ki_inner >= 0 && isfinite(l->ki_inner)))
     return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): the gains must be finite and not negative", k + 1,
                        what);
   if (!(l->heading_gain >= 0 && isfinite(l->heading_gain)) || (l->heading_gain > 0 && l->holds != HQ_PILOT_BANK))
@@ -145,8 +152,9 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
     p->range[k][0] = in->min;
     p->range[k][1] = in->max;
     p->state[k] = l->holds != HQ_PILOT_BANK ? p->nstates++ : -1;
-    p->integral[k] = l->ki > 0 ? p->nstates++ : -1;
-    p->w_state[k] = l->ki > 0 && l->holds == HQ_PILOT_LOAD_FACTOR ? p->nstates++ : -1;
+    double ki = l->holds == HQ_PILOT_FLIGHT_PATH ? l->ki_inner : l->ki;
+    p->integral[k] = ki > 0 ? p->nstates++ : -1;
+    p->w_state[k] = ki > 0 && l->holds == HQ_PILOT_LOAD_FACTOR ? p->nstates++ : -1;
     p->heading_state[k] = l->heading_gain > 0 ? p->nstates++ : -1;
     if (l->sign != 1 && l->sign != -1 && l->sign != 0) {
       hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the sign must be -1, 1 or 0 (found), got %d", k + 1, l->sign);
@@ -154,7 +162,7 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
     }
     p->sign[k] = l->sign;
     p->per_acc[k] = 1;
-    int pitch = l->holds == HQ_PILOT_PITCH_RATE || l->holds == HQ_PILOT_LOAD_FACTOR;
+    int pitch = l->holds == HQ_PILOT_PITCH_RATE || l->holds == HQ_PILOT_LOAD_FACTOR || l->holds == HQ_PILOT_FLIGHT_PATH;
     if (l->sign && !pitch) continue;
     /* the effect: a central difference of one degree (or 1 % of the input's range) about u0 */
     double h = fmin(1 * DEG, 0.01 * (in->max - in->min)), u[HQ_AC_MAX_INPUTS], ap, am;
@@ -250,8 +258,17 @@ static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const
       ref += l->heading_gain * e;
       xcdot[p->heading_state[k]] = 0;
     }
-    double e = ref - y, e_int = e;
-    if (l->holds == HQ_PILOT_LOAD_FACTOR) { /* as a pitch rate */
+    double e = ref - y, e_int = e, kp = l->kp, kd = l->kd, ki = l->ki;
+    if (l->holds == HQ_PILOT_FLIGHT_PATH) {
+      /* the load factor that turns the path at kp e - kd gamma' (rad/s) at this bank, then the
+       * load-factor loop's error (as a pitch rate) and gains */
+      double g = ac->model->gravity, vt = fmax(x[HQ_X_VT], 1.0), c = cos(x[HQ_X_PHI]);
+      double n_cmd = cos(y) / (c > 0.1 ? c : 0.1) + vt / g * (kp * e - kd * ydot);
+      e = (n_cmd - hq_manoeuvre_load_factor(x, g)) * g / vt;
+      e_int = e;
+      ydot = 0;
+      kp = l->kp_inner, kd = 0, ki = l->ki_inner;
+    } else if (l->holds == HQ_PILOT_LOAD_FACTOR) { /* as a pitch rate */
       double to_rate = ac->model->gravity / fmax(x[HQ_X_VT], 1.0);
       e *= to_rate;
       ydot *= to_rate;
@@ -264,9 +281,9 @@ static void pilot_inputs(const void *ctl, const hq_aircraft *ac, double t, const
     }
     const hq_pilot_input *in = &ac->model->inputs[p->input[k]];
     double gain = p->sign[k] * p->per_acc[k];
-    double v = us[p->input[k]] + gain * (l->kp * e - l->kd * ydot);
+    double v = us[p->input[k]] + gain * (kp * e - kd * ydot);
     if (p->integral[k] >= 0) {
-      v += gain * l->ki * xc[p->integral[k]];
+      v += gain * ki * xc[p->integral[k]];
       double push = p->sign[k] * e; /* the way the error moves the input */
       xcdot[p->integral[k]] = (v >= in->max && push > 0) || (v <= in->min && push < 0) ? 0 : e_int;
     }

@@ -55,8 +55,8 @@ static hq_status read_gains(const hq_yread *r, hq_ynode *n, hq_manoeuvre_setting
       (st = read_gain(r, n, "kd_bank", HQ_DIM_TIME, "1000 deg*s/rad", &s->gains.kd_bank)) ||
       (st = read_gain(r, n, "kp_sideslip", HQ_DIM_NONE, "5000 deg/rad", &s->gains.kp_sideslip)) ||
       (st = read_gain(r, n, "kd_sideslip", HQ_DIM_TIME, "5000 deg*s/rad", &s->gains.kd_sideslip)) ||
-      (st = read_gain(r, n, "kp_path", HQ_DIM_NONE, "1 deg/deg", &s->kp_path)) ||
-      (st = read_gain(r, n, "kd_path", HQ_DIM_TIME, "0.5 deg*s/deg", &s->kd_path)) ||
+      (st = read_gain(r, n, "kp_path", HQ_DIM_FREQUENCY, "2 1/s", &s->kp_path)) ||
+      (st = read_gain(r, n, "kd_path", HQ_DIM_NONE, "0.5 deg/deg", &s->kd_path)) ||
       (st = read_gain(r, n, "kp_speed", per_speed, "0.1 s/m", &s->kp_speed)) ||
       (st = read_gain(r, n, "kd_speed", per_accel, "0.2 s^2/m", &s->kd_speed)) ||
       (st = read_gain(r, n, "kp_pitch", HQ_DIM_FREQUENCY, "6 1/s", &s->kp_pitch)) ||

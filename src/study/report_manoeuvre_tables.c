@@ -32,8 +32,8 @@ static void write_intro(FILE *f, const hq_analysis *a, const hq_study *s, int ht
   hq_report_paragraph(f, html, text);
   snprintf(text, sizeof text,
            "Offline pilot: %s (roll), %s (yaw), %s (pitch), %s (thrust); bank loop %.0f deg/rad and %.0f deg*s/rad, "
-           "sideslip loop %.0f deg/rad and %.0f deg*s/rad (spec/method.md section 5), flight path %.3g rad/rad and "
-           "%.3g rad*s/rad, speed %.3g s/m and %.3g s^2/m, heading %.3g rad/rad; RK4 at %.3g s; steady manoeuvres "
+           "sideslip loop %.0f deg/rad and %.0f deg*s/rad (spec/method.md section 5), flight path %.3g 1/s and "
+           "%.3g rad/rad (through the load-factor loop), speed %.3g s/m and %.3g s^2/m, heading %.3g rad/rad; RK4 at %.3g s; steady manoeuvres "
            "%.3g s; failed engine %d. Searches: the smallest factor k on the control's effectiveness with which the "
            "manoeuvre is met, each try trimmed anew, bisected to %.3g of k, up to k = %.3g.",
            st->roll, st->yaw, st->pitch, st->thrust, st->gains.kp_bank * DEG, st->gains.kd_bank * DEG,

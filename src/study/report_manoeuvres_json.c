@@ -35,8 +35,8 @@ static void settings_json(hq_json *j, const hq_analysis *a)
   hq_json_key(j, "kd_bank"); hq_json_quantity(j, s->gains.kd_bank * HQ_REPORT_DEG, "deg*s/rad");
   hq_json_key(j, "kp_sideslip"); hq_json_quantity(j, s->gains.kp_sideslip * HQ_REPORT_DEG, "deg/rad");
   hq_json_key(j, "kd_sideslip"); hq_json_quantity(j, s->gains.kd_sideslip * HQ_REPORT_DEG, "deg*s/rad");
-  hq_json_key(j, "kp_path"); hq_json_quantity(j, s->kp_path, "rad/rad");
-  hq_json_key(j, "kd_path"); hq_json_quantity(j, s->kd_path, "rad*s/rad");
+  hq_json_key(j, "kp_path"); hq_json_quantity(j, s->kp_path, "1/s");
+  hq_json_key(j, "kd_path"); hq_json_quantity(j, s->kd_path, "rad/rad");
   hq_json_key(j, "kp_speed"); hq_json_quantity(j, s->kp_speed, "s/m");
   hq_json_key(j, "kd_speed"); hq_json_quantity(j, s->kd_speed, "s^2/m");
   hq_json_key(j, "kp_pitch"); hq_json_quantity(j, s->kp_pitch, "1/s");

@@ -58,23 +58,23 @@ expect 1 "\-\-heading-gain must not be negative" -- $M --heading-gain -2deg/deg
 # the gains with their units fly (a ratio of angles in any unit: 40 deg/deg is 40 rad/rad)
 expect 0 "bank-to-bank: MET" -- $M --kp-bank 5000deg/rad --kd-bank 1000deg*s/rad --kp-sideslip 40rad/rad --kd-sideslip 10s
 
-# ---- a run that diverges: RK4 at 0.15 s is unstable for the F-16's 0.05 s actuators; the aircraft
-# departs and dives out of the atmosphere's range. Not met (9), the reason printed, the history whole.
+# ---- a run that diverges: RK4 at 0.25 s is unstable for the F-16's 0.05 s actuators; the aircraft
+# departs nose down past the model's alpha range. Not met (9), the reason printed, the history whole.
 csv="$tmp/diverged.csv"
 rm -f "$csv"
-expect 9 "the run stopped at t = 19.2 s: the model's atmosphere left its range" -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.15s --output "$csv"
-expect 9 "first failed: " -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.15s --output "$csv"
-expect 9 "run completed .*not met" -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.15s --output "$csv"
-expect 9 '"reason": "stopped at t = 19.2 s' -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.15s --json
+expect 9 "the run stopped at t = 15.75 s: alpha -62.0 deg beyond the 60 deg limit" -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.25s --output "$csv"
+expect 9 "first failed: " -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.25s --output "$csv"
+expect 9 "run completed .*not met" -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.25s --output "$csv"
+expect 9 '"reason": "stopped at t = 15.75 s' -- $M --kp-sideslip 40deg/deg --kd-sideslip 10s --dt 0.25s --json
 ok "the history was written" -- test -s "$csv"
-# every data row has the header's number of fields; rows 0, 0.15, ..., 19.2 s: 129 of them
+# every data row has the header's number of fields; rows 0, 0.25, ..., 15.75 s: 64 of them
 fields=$(sed -n 2p "$csv" | awk -F, '{print NF}')
 ok "every row of diverged.csv whole ($fields fields)" -- awk -F, -v n="$fields" 'NR > 2 && !/^#/ && NF != n { bad = 1 } END { exit bad }' "$csv"
-ok "diverged.csv: 129 rows to t = 19.2 s" -- test "$(grep -vc '^#' "$csv")" -eq 130
-ok "diverged.csv: the last row at the stop" -- test "$(grep -v '^#' "$csv" | tail -n 1 | cut -d, -f1)" = "19.2"
-ok "diverged.csv ends with the stop's reason" -- sh -c "tail -n 1 '$csv' | grep -q '^# stopped at t = 19.2 s: the model.s atmosphere left its range'"
+ok "diverged.csv: 64 rows to t = 15.75 s" -- test "$(grep -vc '^#' "$csv")" -eq 65
+ok "diverged.csv: the last row at the stop" -- test "$(grep -v '^#' "$csv" | tail -n 1 | cut -d, -f1)" = "15.75"
+ok "diverged.csv ends with the stop's reason" -- sh -c "tail -n 1 '$csv' | grep -q '^# stopped at t = 15.75 s: alpha -62.0 deg beyond the 60 deg limit'"
 # hqkit's reader takes every sample (a malformed file would be exit 2); phi is not oscillating (3)
-expect 3 "window 0.000 s to 19.200 s (129 samples)" -- $hq logdec "$csv" --signal phi --from 0s
+expect 3 "window 0.000 s to 15.750 s (64 samples)" -- $hq logdec "$csv" --signal phi --from 0s
 
 echo "check_manoeuvre_cli: $pass passed, $fail failed"
 [ $((pass + fail)) -gt 0 ] || { echo "check_manoeuvre_cli: no check ran"; exit 1; }

@@ -11,7 +11,7 @@ datasets: [vlm, rans-calibrated]
 manoeuvre_settings:
   inputs: {roll: aileron, yaw: rudder, pitch: elevator, thrust: throttle}
   gains: {kp_bank: 5000 deg/rad, kd_bank: 1000 deg*s/rad, kp_sideslip: 5000 deg/rad, kd_sideslip: 5000 deg*s/rad,
-          kp_path: 1 rad/rad, kd_path: 0.5 rad*s/rad, kp_speed: 0.1 s/m, kd_speed: 0.2 s^2/m, heading: 2 deg/deg}
+          kp_path: 2 1/s, kd_path: 0.5 rad/rad, kp_speed: 0.1 s/m, kd_speed: 0.2 s^2/m, heading: 2 deg/deg}
   dt: 0.01 s
   settle: 15 s
   failed_engine: 2
