@@ -32,11 +32,11 @@
  *   at the end, the aileron at its range only in the roll itself (under 2 s).
  * - coordinated-turn: met; two routes: the static coordinated-turn trim at the bank, speed,
  *   flight path and altitude the run ended at has the run's aileron, rudder and elevator within
- *   0.1 deg (the issue's tolerance for two routes) and its load factor within 0.01 g. The run
- *   does not end steady: the pitch axis keeps a small oscillation of about 3 s period through the
- *   hold (nz 1.33 to 1.37 g; found by this test, which first compared the values at the end and
- *   missed the load factor by 0.017 g), so the run's values are its means over the last 6 s (two
- *   periods), and the oscillation's size is bounded (nz within 0.05 g of its mean). */
+ *   0.1 deg (the issue's tolerance for two routes) and its load factor within 0.01 g. The run's
+ *   values are its means over the last 6 s and the pitch axis must be steady there (nz within
+ *   0.05 g of its mean; +-0.0013 g since the path is held through the load factor: the first path
+ *   loop, on the elevator directly, left an oscillation of 3 s period and +-0.026 g, which this
+ *   test found when it compared the values at the end). */
 #include <gsl/gsl_errno.h>
 
 #include "check.h"
