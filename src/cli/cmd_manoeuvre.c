@@ -70,9 +70,14 @@ typedef struct {
 
 static void list(void)
 {
+  int w = 0; /* the longest name's width, so the requirements line up */
+  for (int i = 0; i < hq_manoeuvre_count(); i++)
+    if ((int)strlen(hq_manoeuvre_at(i)->name) > w) w = (int)strlen(hq_manoeuvre_at(i)->name);
   for (int i = 0; i < hq_manoeuvre_count(); i++) {
     const hq_manoeuvre_type *T = hq_manoeuvre_at(i);
-    printf("%-24s %s\n%-24s sizes: %s; source: %s\n", T->name, T->requirement, "", T->sizes, T->source);
+    printf("%-*s  %s\n%-*s  sizes: %s; source: %s", w, T->name, T->requirement, w, "", T->sizes, T->source);
+    if (T->stall_speed_factor > 0) printf("; flown at %.4g x the stall speed", T->stall_speed_factor);
+    printf("\n");
   }
 }
 
