@@ -75,9 +75,9 @@ int hq_cmd_run(int argc, char **argv)
     const int *level = sum.by_worst_level;
     printf("study %s: %d points, %d trimmed, %d not trimmable; worst Level 1: %d, 2: %d, 3: %d, worse: %d\n", a->name,
            sum.points, sum.trimmed, sum.points - sum.trimmed, level[1], level[2], level[3], level[4]);
-    printf("wrote %s/hq-levels.md, hq-levels.csv, hq-levels.json%s (%.3f s, %d thread%s)\n", dir,
-           a->nmanoeuvres ? ", manoeuvres.md, manoeuvres.csv, manoeuvres.json, authority.csv, needs.csv" : "", s.seconds,
-           threads, threads > 1 ? "s" : "");
+    printf("wrote %s/hq-levels.md, hq-levels.csv, hq-levels.json%s%s (%.3f s, %d thread%s)\n", dir,
+           a->nmanoeuvres ? ", manoeuvres.md, manoeuvres.csv, manoeuvres.json, authority.csv, needs.csv" : "",
+           s.sizing ? ", sizing.md, sizing.csv, sizing.json" : "", s.seconds, threads, threads > 1 ? "s" : "");
   }
   hq_study_free(&s);
   hq_analysis_free(a);

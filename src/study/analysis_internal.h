@@ -12,4 +12,8 @@
  * format: analyses/README.md). */
 hq_status hq_analysis_read_manoeuvres(const hq_yread *r, hq_analysis *a, hq_ynode *list, hq_ynode *settings);
 
+/* `sizing:` (node may be NULL: none), checked against the geometry, the model and the manoeuvres'
+ * searches (analysis_sizing.c). */
+hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *node);
+
 #endif

@@ -433,11 +433,12 @@ hq_analysis *hq_analysis_load(const char *path, hq_diag *d)
   /* after the conditions: a manoeuvre may name the conditions it is flown at */
   if ((s = hq_analysis_read_manoeuvres(&L.r, a, hq_ynode_get(root, "manoeuvres"), hq_ynode_get(root, "manoeuvre_settings"))))
     goto fail;
+  if ((s = hq_analysis_read_sizing(&L.r, a, hq_ynode_get(root, "sizing")))) goto fail;
   {
     static const char *const keys[] = {"hqkit_analysis", "name", "description", "model", "output", "aircraft_class",
                                        "category", "datasets", "mass_cases", "cg_mac", "trim_inputs",
                                        "dutch_roll_test", "stall_speed", "geometry", "grid", "conditions",
-                                       "manoeuvres", "manoeuvre_settings", NULL};
+                                       "manoeuvres", "manoeuvre_settings", "sizing", NULL};
     if ((s = hq_ynode_check_keys(L.r.doc, root, "analysis file", keys, d))) goto fail;
   }
   hq_ydoc_free(L.r.doc);

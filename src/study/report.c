@@ -158,5 +158,8 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
   if (!st) st = write_one(dir, "needs.csv", hq_report_write_needs_csv, &rep, d);
   if (!st) st = write_one(dir, "manoeuvres.json", hq_report_write_manoeuvres_json, &rep, d);
   free_figures(&fs);
+  if (!st && s->sizing) st = write_one(dir, "sizing.md", hq_report_write_sizing_markdown, &rep, d);
+  if (!st && s->sizing) st = write_one(dir, "sizing.csv", hq_report_write_sizing_csv, &rep, d);
+  if (!st && s->sizing) st = write_one(dir, "sizing.json", hq_report_write_sizing_json, &rep, d);
   return st;
 }

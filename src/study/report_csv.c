@@ -10,12 +10,12 @@
 
 static const char *crit_unit[HQ_NCRIT] = {"", "1/(g*s^2)", "", "s", "s", "rad/s", "", ""};
 
-static void csv_quoted(FILE *f, const char *t)
+void hq_report_csv_quoted(FILE *f, const char *t)
 {
   fputc('"', f);
   for (; *t; t++) {
     if (*t == '"') fputc('"', f);
-    fputc(*t, f);
+    fputc(*t == '\n' ? ' ' : *t, f);
   }
   fputc('"', f);
 }
@@ -91,9 +91,9 @@ hq_status hq_report_write_stall_csv(FILE *f, const hq_report *rep)
               c->alpha * HQ_REPORT_DEG, c->pitch_name, c->pitch_input * HQ_REPORT_DEG, c->throttle, c->thrust);
     else
       fprintf(f, ",,,,,,,,,");
-    csv_quoted(f, c->on_limit);
+    hq_report_csv_quoted(f, c->on_limit);
     fputc(',', f);
-    csv_quoted(f, c->reason);
+    hq_report_csv_quoted(f, c->reason);
     fputc('\n', f);
   }
   return HQ_OK;

@@ -90,6 +90,12 @@ hq_status hq_report_write_manoeuvres_html(FILE *f, const hq_report *rep);
 hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep);
 hq_status hq_report_write_authority_csv(FILE *f, const hq_report *rep);
 hq_status hq_report_write_needs_csv(FILE *f, const hq_report *rep);
+/* A CSV field in double quotes (quotes doubled, line breaks as spaces). */
+void hq_report_csv_quoted(FILE *f, const char *t);
+/* The sizing report (report_sizing.c): sizing.md, sizing.csv, sizing.json. */
+hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep);
+hq_status hq_report_write_sizing_csv(FILE *f, const hq_report *rep);
+hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep);
 hq_status hq_report_write_manoeuvres_json(FILE *f, const hq_report *rep);
 /* The body of manoeuvres.md / .html in either markup (report_manoeuvre_tables.c). */
 void hq_report_write_manoeuvre_sections(FILE *f, const hq_analysis *a, const hq_study *s, int html);

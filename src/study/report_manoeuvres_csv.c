@@ -8,16 +8,6 @@
 
 #include "report_internal.h"
 
-static void quoted(FILE *f, const char *t)
-{
-  fputc('"', f);
-  for (; *t; t++) {
-    if (*t == '"') fputc('"', f);
-    fputc(*t == '\n' ? ' ' : *t, f);
-  }
-  fputc('"', f);
-}
-
 static void number(FILE *f, double v)
 {
   if (isfinite(v)) fprintf(f, ",%.6g", v);
@@ -27,9 +17,9 @@ static void number(FILE *f, double v)
 static void point_columns(FILE *f, const hq_analysis *a, const hq_analysis_point *p)
 {
   const hq_model *m = a->model;
-  quoted(f, p->id);
+  hq_report_csv_quoted(f, p->id);
   fputc(',', f);
-  quoted(f, a->conditions[p->condition].label);
+  hq_report_csv_quoted(f, a->conditions[p->condition].label);
   fprintf(f, ",%s", m->mass_cases[p->mass_case].name);
   number(f, p->cg_mac);
   fprintf(f, ",%s", m->datasets[p->dataset].name);
@@ -51,13 +41,13 @@ hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep)
     fprintf(f, ",%s,%s", a->manoeuvres[c->manoeuvre].type->name, !c->flown ? "not flown" : r->met ? "met" : "not met");
     if (c->flown && r->first_failed >= 0) {
       fputc(',', f);
-      quoted(f, r->check[r->first_failed].name);
+      hq_report_csv_quoted(f, r->check[r->first_failed].name);
       number(f, r->check[r->first_failed].time);
     } else fprintf(f, ",,");
     int k = c->flown ? hq_report_deciding_check(r) : -1;
     if (k >= 0) {
       fputc(',', f);
-      quoted(f, r->check[k].name);
+      hq_report_csv_quoted(f, r->check[k].name);
       number(f, hq_report_check_value(&r->check[k], r->check[k].margin));
       fprintf(f, ",%s", r->check[k].unit);
     } else fprintf(f, ",,,");
@@ -73,7 +63,7 @@ hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep)
       } else fprintf(f, ",,");
     }
     fprintf(f, ",%d,", c->evaluations);
-    quoted(f, c->flown ? r->run.reason : c->message);
+    hq_report_csv_quoted(f, c->flown ? r->run.reason : c->message);
     fputc('\n', f);
   }
   return HQ_OK;
@@ -103,10 +93,10 @@ hq_status hq_report_write_authority_csv(FILE *f, const hq_report *rep)
       for (int k = 0; k < 3; k++) number(f, r->derivative[k] / HQ_REPORT_DEG);
       number(f, r->deflection * HQ_REPORT_DEG);
       fprintf(f, ",%d,", r->tries);
-      quoted(f, r->reason);
+      hq_report_csv_quoted(f, r->reason);
     } else {
       fprintf(f, ",,,,,,,,");
-      quoted(f, q->message);
+      hq_report_csv_quoted(f, q->message);
     }
     fputc('\n', f);
   }
@@ -119,7 +109,7 @@ static void case_columns(FILE *f, const hq_analysis *a, const hq_study *s, int q
   const hq_study_cell *c = &s->cells[s->searches[qi].cell];
   number(f, v);
   fputc(',', f);
-  quoted(f, s->points[c->point].id);
+  hq_report_csv_quoted(f, s->points[c->point].id);
   fprintf(f, ",%s", a->manoeuvres[c->manoeuvre].type->name);
 }
 
@@ -143,9 +133,9 @@ hq_status hq_report_write_needs_csv(FILE *f, const hq_report *rep)
     if (n->first_not_met >= 0) {
       const hq_study_cell *c = &s->cells[q[n->first_not_met].cell];
       fputc(',', f);
-      quoted(f, s->points[c->point].id);
+      hq_report_csv_quoted(f, s->points[c->point].id);
       fprintf(f, ",%s,", a->manoeuvres[c->manoeuvre].type->name);
-      quoted(f, q[n->first_not_met].result.reason);
+      hq_report_csv_quoted(f, q[n->first_not_met].result.reason);
     } else fprintf(f, ",,,");
     fputc('\n', f);
   }

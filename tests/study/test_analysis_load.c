@@ -84,6 +84,16 @@ int main(void)
   bad("manoeuvre_unknown.yaml", HQ_EINPUT, 8, 27, "no manoeuvre 'barrel-roll'");
   bad("manoeuvre_control.yaml", HQ_EINPUT, 9, 47, "no effector or surface input 'canard'");
   bad("manoeuvre_tolerance.yaml", HQ_EINPUT, 10, 36, "tolerance");
+  /* sizing: a hinge outside the chord, no geometry, no such surface, a region off the surface or
+   * backwards, a surface with no limit, a control no manoeuvre searches, no calibration table */
+  bad("sizing_hinge_chord.yaml", HQ_EINPUT, 13, 77, "outside the chord");
+  bad("sizing_no_geometry.yaml", HQ_EINPUT, 13, 3, "needs the study's 'geometry:'");
+  bad("sizing_surface.yaml", HQ_EINPUT, 13, 21, "no surface 'Tail'");
+  bad("sizing_span.yaml", HQ_EINPUT, 13, 11, "is not within the surface 'Wing'");
+  bad("sizing_order.yaml", HQ_EINPUT, 13, 43, "must be outboard");
+  bad("sizing_limit.yaml", HQ_EINPUT, 14, 10, "deflection limit");
+  bad("sizing_search.yaml", HQ_EINPUT, 14, 9, "searches the authority of 'rudder'");
+  bad("sizing_calibration.yaml", HQ_EINPUT, 14, 22, "no table 'no_such_table'");
   bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
   bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
   bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");

@@ -80,6 +80,26 @@ typedef struct {
   int conditions[HQ_ANALYSIS_MAX_LIST];                 /* indices into the study's conditions */
 } hq_analysis_manoeuvre;
 
+/* Control-surface sizing (`sizing:`): a region of the geometry's trailing edge cut into parts and
+ * hinge positions, sized against the needs the study's authority searches give (hqkit/sizing.h;
+ * analyses/README.md). */
+#define HQ_ANALYSIS_MAX_HINGES 8
+typedef struct {
+  int enabled;
+  int line, column;               /* where `sizing:` was written */
+  char surface[HQ_NAME_MAX];      /* the geometry's SURFACE */
+  double y0, y1;                  /* m, the region's span (the surface's y) */
+  int nparts, nhinges;
+  double xhinge[HQ_ANALYSIS_MAX_HINGES];
+  double limit;                   /* rad: every case's deflection limit */
+  double aileron_travel;          /* rad: the method's aileron design travel (sequential procedure) */
+  int max_surfaces;
+  long max_nodes;
+  char pitch[HQ_NAME_MAX], roll[HQ_NAME_MAX];   /* the controls whose searches give the needs */
+  int calibration[HQ_ANALYSIS_MAX_LIST];        /* per study dataset: the model table of the region's
+                                                   effectiveness factor k(alpha, mach), -1: none (1) */
+} hq_analysis_sizing;
+
 typedef struct {
   char path[512];
   char name[HQ_NAME_MAX];
@@ -104,6 +124,7 @@ typedef struct {
   hq_analysis_manoeuvre manoeuvres[HQ_ANALYSIS_MAX_MANOEUVRES];
   hq_manoeuvre_settings manoeuvre_settings;   /* `manoeuvre_settings:` over hq_manoeuvre_settings_default */
   hq_authority_options authority;             /* its `authority:` over hq_authority_options_default */
+  hq_analysis_sizing sizing;
 } hq_analysis;
 
 hq_analysis *hq_analysis_load(const char *path, hq_diag *d);

@@ -9,6 +9,7 @@
 #include "hqkit/dynamics.h"
 #include "hqkit/study/analysis.h"
 #include "hqkit/study/manoeuvres.h"
+#include "hqkit/study/sizing.h"
 #include "hqkit/vlm/avl.h"
 #include "hqkit/hq.h"
 #include "hqkit/core/json.h"
@@ -120,7 +121,7 @@ typedef struct {
   int trims, evaluations;
 } hq_study_stall;
 
-typedef struct {
+typedef struct hq_study {
   int npoints;
   hq_analysis_point *points;
   hq_point_result *results;
@@ -130,6 +131,7 @@ typedef struct {
   hq_study_cell *cells;
   hq_study_search *searches;
   hq_study_need *needs;
+  hq_study_sizing *sizing;   /* `sizing:` (hqkit/study/sizing.h), NULL without */
   double seconds;            /* wall time of the evaluation */
 } hq_study;
 

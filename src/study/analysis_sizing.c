@@ -1,0 +1,150 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The analysis key `sizing:` (analyses/README.md): the region of the geometry's trailing edge,
+ * its parts and hinges, the deflection limits, the controls whose searches give the needs and
+ * each dataset's calibration table. Every value is checked here, with file:line:column. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis_internal.h"
+#include "hqkit/vlm/avl.h"
+
+#define DEG (M_PI / 180.0)
+
+/* The region: `region: {surface: Wing, from: 17.44 m, to: 32 m, parts: 8, hinges: [0.95, 0.85]}`. */
+static hq_status read_region(const hq_yread *r, hq_analysis *a, hq_ynode *n)
+{
+  hq_analysis_sizing *z = &a->sizing;
+  hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, "sizing: region");
+  hq_ynode *v;
+  if (st || (st = hq_yread_key_text(r, n, "surface", z->surface, sizeof z->surface)) ||
+      (st = hq_yread_key_quantity(r, n, "from", HQ_DIM_LENGTH, 1, &z->y0)) ||
+      (st = hq_yread_key_quantity(r, n, "to", HQ_DIM_LENGTH, 1, &z->y1)) ||
+      (st = hq_yread_require(r, n, "surface", "sizing: region", &v)))
+    return st;
+  if (!(z->y1 > z->y0))
+    return hq_ynode_error(r->doc, hq_ynode_get(n, "to"), r->d, "sizing: region: 'to' (%g m) must be outboard of 'from' "
+                          "(%g m)", z->y1, z->y0);
+  if ((st = hq_yread_require(r, n, "parts", "sizing: region", &v)) || (st = hq_yread_scalar(r, v, "parts"))) return st;
+  char *end;
+  long np = strtol(v->text, &end, 10);
+  if (*end || np < 1 || np > 64)
+    return hq_ynode_error(r->doc, v, r->d, "sizing: region: parts must be a whole number from 1 to 64, got '%s'", v->text);
+  z->nparts = (int)np;
+  if ((st = hq_yread_require(r, n, "hinges", "sizing: region", &v)) ||
+      (st = hq_yread_expect(r, v, HQ_YNODE_SEQUENCE, "sizing: region: hinges")))
+    return st;
+  if (v->n < 1 || v->n > HQ_ANALYSIS_MAX_HINGES)
+    return hq_ynode_error(r->doc, v, r->d, "sizing: region: 1 to %d hinge positions (x/c), got %d",
+                          HQ_ANALYSIS_MAX_HINGES, v->n);
+  z->nhinges = v->n;
+  for (int i = 0; i < v->n; i++) {
+    hq_ynode *h = v->items[i];
+    if ((st = hq_yread_quantity(r, h, HQ_DIM_NONE, &z->xhinge[i]))) return st;
+    if (!(z->xhinge[i] > 0 && z->xhinge[i] < 1))
+      return hq_ynode_error(r->doc, h, r->d, "sizing: region: the hinge x/c %g is outside the chord (0 to 1)",
+                            z->xhinge[i]);
+  }
+  static const char *const keys[] = {"surface", "from", "to", "parts", "hinges", NULL};
+  return hq_ynode_check_keys(r->doc, n, "sizing: region", keys, r->d);
+}
+
+/* The region must lie on a surface of the geometry, within its span. */
+static hq_status check_geometry(const hq_yread *r, hq_analysis *a, hq_ynode *n)
+{
+  hq_analysis_sizing *z = &a->sizing;
+  if (!a->geometry_path[0])
+    return hq_ynode_error(r->doc, n, r->d, "sizing: needs the study's 'geometry:' (the .avl file of the lattice)");
+  hq_avl *g = NULL;
+  hq_diag gd;
+  if (hq_avl_read(a->geometry_path, &g, &gd))
+    return hq_ynode_error(r->doc, n, r->d, "sizing: the geometry '%s' cannot be read: %s", a->geometry_path, gd.message);
+  hq_status st = HQ_OK;
+  const hq_avl_surface *S = NULL;
+  for (int i = 0; i < g->nsurface; i++)
+    if (strcmp(g->surfaces[i].name, z->surface) == 0) S = &g->surfaces[i];
+  hq_ynode *rg = hq_ynode_get(n, "region");
+  if (!S) {
+    st = hq_ynode_error(r->doc, hq_ynode_get(rg, "surface"), r->d, "sizing: region: the geometry has no surface '%s'",
+                        z->surface);
+  } else {
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < S->nsection; k++) lo = fmin(lo, S->sections[k].xle[1]), hi = fmax(hi, S->sections[k].xle[1]);
+    if (z->y0 < lo - 1e-9 || z->y1 > hi + 1e-9)
+      st = hq_ynode_error(r->doc, rg, r->d, "sizing: region: y %g to %g m is not within the surface '%s' (y %g to %g m)",
+                          z->y0, z->y1, z->surface, lo, hi);
+  }
+  hq_avl_free(g);
+  return st;
+}
+
+hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n)
+{
+  hq_analysis_sizing *z = &a->sizing;
+  memset(z, 0, sizeof *z);
+  for (int k = 0; k < HQ_ANALYSIS_MAX_LIST; k++) z->calibration[k] = -1;
+  if (!n) return HQ_OK;
+  hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, "sizing");
+  if (st) return st;
+  z->enabled = 1;
+  z->line = n->line, z->column = n->column;
+  z->limit = 25 * DEG;
+  z->aileron_travel = 15 * DEG;
+  z->max_surfaces = 3;
+  z->max_nodes = 100000000;
+  snprintf(z->pitch, sizeof z->pitch, "elevator");
+  snprintf(z->roll, sizeof z->roll, "aileron");
+  hq_ynode *v;
+  if ((st = hq_yread_require(r, n, "region", "sizing", &v)) || (st = read_region(r, a, v)) ||
+      (st = hq_yread_key_quantity(r, n, "limit", HQ_DIM_ANGLE, 0, &z->limit)) ||
+      (st = hq_yread_key_quantity(r, n, "aileron_travel", HQ_DIM_ANGLE, 0, &z->aileron_travel)) ||
+      (st = hq_yread_key_name(r, n, "pitch", 0, z->pitch, sizeof z->pitch)) ||
+      (st = hq_yread_key_name(r, n, "roll", 0, z->roll, sizeof z->roll)))
+    return st;
+  if (!(z->limit > 0 && z->limit < M_PI / 2))
+    return hq_ynode_error(r->doc, hq_ynode_get(n, "limit"), r->d, "sizing: limit: a surface needs a deflection limit "
+                          "above 0 and below 90 deg");
+  if (!(z->aileron_travel > 0 && z->aileron_travel <= z->limit))
+    return hq_ynode_error(r->doc, hq_ynode_get(n, "aileron_travel"), r->d, "sizing: aileron_travel must be above 0 and "
+                          "within the limit");
+  if ((v = hq_ynode_get(n, "max_surfaces"))) {
+    if ((st = hq_yread_scalar(r, v, "max_surfaces"))) return st;
+    char *end;
+    long k = strtol(v->text, &end, 10);
+    if (*end || k < 1 || k > 4)
+      return hq_ynode_error(r->doc, v, r->d, "sizing: max_surfaces must be 1 to 4, got '%s'", v->text);
+    z->max_surfaces = (int)k;
+  }
+  /* the controls must be searched by some manoeuvre of the study */
+  const char *ctl[2] = {z->pitch, z->roll}, *key[2] = {"pitch", "roll"};
+  for (int c = 0; c < 2; c++) {
+    int found = 0;
+    for (int m = 0; m < a->nmanoeuvres; m++)
+      for (int k = 0; k < a->manoeuvres[m].ncontrols; k++) found |= strcmp(a->manoeuvres[m].control[k], ctl[c]) == 0;
+    if (!found)
+      return hq_ynode_error(r->doc, hq_ynode_get(n, key[c]) ? hq_ynode_get(n, key[c]) : n, r->d, "sizing: no manoeuvre "
+                            "of the study searches the authority of '%s' (the %s needs come from those searches)", ctl[c],
+                            key[c]);
+  }
+  /* calibration: {dataset: table} */
+  if ((v = hq_ynode_get(n, "calibration"))) {
+    if ((st = hq_yread_expect(r, v, HQ_YNODE_MAPPING, "sizing: calibration"))) return st;
+    for (int i = 0; i < v->n; i++) {
+      hq_ynode *kn = v->keys[i], *tn = v->items[i];
+      int ds = hq_model_dataset(a->model, kn->text), slot = -1;
+      for (int k = 0; k < a->ndatasets; k++)
+        if (a->datasets[k] == ds) slot = k;
+      if (ds < 0 || slot < 0)
+        return hq_ynode_error(r->doc, kn, r->d, "sizing: calibration: '%s' is not a dataset of the study", kn->text);
+      if ((st = hq_yread_scalar(r, tn, "sizing: calibration"))) return st;
+      int t = hq_model_table_index(a->model, tn->text);
+      if (t < 0) return hq_ynode_error(r->doc, tn, r->d, "sizing: calibration: the model has no table '%s'", tn->text);
+      z->calibration[slot] = t;
+    }
+  }
+  static const char *const keys[] = {"region", "limit", "aileron_travel", "max_surfaces", "pitch", "roll", "calibration",
+                                     NULL};
+  if ((st = hq_ynode_check_keys(r->doc, n, "sizing", keys, r->d))) return st;
+  return check_geometry(r, a, n);
+}

@@ -1,0 +1,200 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Sizing as a step of a study (hqkit/study/sizing.h): the searches' needs as cases, the region's
+ * candidates from the lattice at them, the optimal and the method's sequential layouts per
+ * dataset and for both at once. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hqkit/study/run.h"
+
+/* The region's span fractions on its surface: the arc through the sections in the y-z plane (as
+ * the lattice measures them), at y0 and y1 (the sections' y increasing). */
+static int region_eta(const hq_avl_surface *S, double y, double *eta)
+{
+  double total = 0, at = NAN;
+  for (int k = 1; k < S->nsection; k++) {
+    const double *a = S->sections[k - 1].xle, *b = S->sections[k].xle;
+    double len = hypot(b[1] - a[1], b[2] - a[2]);
+    if (isnan(at) && y <= b[1] + 1e-12 && y >= a[1] - 1e-12 && b[1] > a[1])
+      at = total + len * (y - a[1]) / (b[1] - a[1]);
+    total += len;
+  }
+  if (isnan(at) || !(total > 0)) return -1;
+  *eta = fmin(1.0, fmax(0.0, at / total));
+  return 0;
+}
+
+/* The dataset's calibration factor at (alpha, mach): the model table's value there. */
+static double calibration(const hq_model *m, int table, double alpha, double mach)
+{
+  if (table < 0) return 1.0;
+  const hq_model_table *tab = &m->tables[table];
+  double vars[HQ_AV_NFIXED + HQ_AC_MAX_EFFECTORS + HQ_AC_MAX_CONFIG] = {0};
+  vars[HQ_AV_ALPHA] = alpha;
+  vars[HQ_AV_MACH] = mach;
+  double x[HQ_TABLE_MAXDIM], y = NAN;
+  unsigned oor = 0;
+  for (int i = 0; i < tab->ninputs; i++) x[i] = hq_expr_eval(&tab->input[i], vars);
+  if (hq_table_eval(tab->table, x, &y, &oor)) return NAN;
+  return y;
+}
+
+static int dataset_slot(const hq_analysis *a, int ds)
+{
+  for (int k = 0; k < a->ndatasets; k++)
+    if (a->datasets[k] == ds) return k;
+  return -1;
+}
+
+/* The moment a search's control made at its factor (0 when not needed). */
+static double need_of(const hq_study_search *q, int axis)
+{
+  if (q->result.verdict == HQ_AUTHORITY_NOT_NEEDED) return 0;
+  return fabs(q->result.derivative[axis] * q->result.deflection);
+}
+
+/* Build the cases: pitch and roll searches met; a roll case takes the trim's pitch need. */
+static hq_status collect_cases(const hq_analysis *a, const hq_study *s, hq_study_sizing *z, hq_diag *d)
+{
+  const hq_analysis_sizing *cfg = &a->sizing;
+  z->cases = calloc((size_t)s->nsearches + 1, sizeof *z->cases);
+  if (!z->cases) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  for (int i = 0; i < s->nsearches; i++) {
+    const hq_study_search *q = &s->searches[i];
+    const hq_study_cell *c = &s->cells[q->cell];
+    const char *ctl = a->manoeuvres[c->manoeuvre].control[q->control];
+    int axis = strcmp(ctl, cfg->pitch) == 0 ? 0 : strcmp(ctl, cfg->roll) == 0 ? 1 : -1;
+    if (axis < 0 || !q->done || !c->flown) continue;
+    int ds = s->points[c->point].dataset;
+    if (q->result.verdict == HQ_AUTHORITY_NOT_MET) {
+      for (int p = 0; p < z->nproblems; p++) {
+        hq_study_sizing_problem *P = &z->problem[p];
+        if (p < a->ndatasets && a->datasets[p] != ds) continue;
+        if (!P->nunsized++) P->first_unsized = i;
+      }
+      continue;
+    }
+    hq_study_sizing_case *k = &z->cases[z->ncases++];
+    k->search = i, k->point = c->point, k->dataset = ds, k->axis = axis;
+    k->alpha = c->alpha, k->mach = c->mach, k->trim_search = -1;
+    k->need[axis] = need_of(q, axis == 0 ? 1 : 0);   /* pitch from Cm, roll from Cl */
+    double used = fabs(q->result.deflection);
+    k->limit = q->result.verdict == HQ_AUTHORITY_FOUND && used > 0 ? fmin(cfg->limit, used) : cfg->limit;
+    k->factor = calibration(a->model, cfg->calibration[dataset_slot(a, ds)], c->alpha, c->mach);
+    if (axis == 1) /* the trim the elevon holds while it rolls */
+      for (int j = 0; j < s->nsearches; j++) {
+        const hq_study_search *t = &s->searches[j];
+        const hq_study_cell *tc = &s->cells[t->cell];
+        if (tc->point != c->point || strcmp(a->manoeuvres[tc->manoeuvre].type->name, "trim-margin") != 0 ||
+            strcmp(a->manoeuvres[tc->manoeuvre].control[t->control], cfg->pitch) != 0 || !t->done ||
+            t->result.verdict == HQ_AUTHORITY_NOT_MET)
+          continue;
+        k->need[0] = need_of(t, 1);
+        k->trim_search = j;
+        break;
+      }
+  }
+  return HQ_OK;
+}
+
+hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing **out, hq_diag *d)
+{
+  *out = NULL;
+  const hq_analysis_sizing *cfg = &a->sizing;
+  if (!cfg->enabled) return HQ_OK;
+  hq_study_sizing *z = calloc(1, sizeof *z);
+  if (!z) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  *out = z;
+  z->nproblems = a->ndatasets + (a->ndatasets > 1);
+  for (int p = 0; p < z->nproblems; p++) {
+    hq_study_sizing_problem *P = &z->problem[p];
+    snprintf(P->label, sizeof P->label, "%s", p < a->ndatasets ? a->model->datasets[a->datasets[p]].name : "both datasets");
+    P->first_unsized = P->unmet_case = P->unmet_axis = -1;
+  }
+  hq_status st = collect_cases(a, s, z, d);
+  if (st) return st;
+  if (!z->ncases) {
+    snprintf(z->message, sizeof z->message, "no search of '%s' or '%s' was met: nothing to size", cfg->pitch, cfg->roll);
+    return HQ_OK;
+  }
+  /* the region and its candidates at every case */
+  hq_avl *g = NULL;
+  if ((st = hq_avl_read(a->geometry_path, &g, d))) return st;
+  int surface = -1;
+  for (int i = 0; i < g->nsurface; i++)
+    if (strcmp(g->surfaces[i].name, cfg->surface) == 0) surface = i;
+  double eta0, eta1;
+  if (surface < 0 || region_eta(&g->surfaces[surface], cfg->y0, &eta0) || region_eta(&g->surfaces[surface], cfg->y1, &eta1)) {
+    hq_avl_free(g);
+    return hq_diag_set(d, HQ_EINPUT, a->path, cfg->line, cfg->column, "sizing: the region is not on the geometry's "
+                       "surface '%s'", cfg->surface);
+  }
+  for (int k = 0; k <= cfg->nparts; k++) z->y[k] = cfg->y0 + (cfg->y1 - cfg->y0) * k / cfg->nparts;
+  hq_vlm_region rg = {surface, eta0, eta1, cfg->nparts, cfg->nhinges, cfg->xhinge, 1.0};
+  size_t ncol = (size_t)cfg->nparts * cfg->nhinges;
+  hq_sizing_condition *cond = malloc((size_t)z->ncases * sizeof *cond);
+  z->area = malloc(ncol * sizeof *z->area);
+  z->power = malloc((size_t)z->ncases * ncol * 2 * sizeof *z->power);
+  double *need = malloc((size_t)z->ncases * 2 * sizeof *need), *limit = malloc((size_t)z->ncases * sizeof *limit);
+  double *power = malloc((size_t)z->ncases * ncol * 2 * sizeof *power);
+  for (int p = 0; p < z->nproblems; p++) z->problem[p].cases = malloc((size_t)z->ncases * sizeof(int));
+  int ok = cond && z->area && z->power && need && limit && power;
+  for (int p = 0; p < z->nproblems; p++) ok = ok && z->problem[p].cases;
+  if (!ok) st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  /* the lattice in Mach order (one factorisation per Mach); the cases keep their own order */
+  int *order = ok ? malloc((size_t)z->ncases * sizeof *order) : NULL;
+  if (ok && !order) st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  if (!st) {
+    for (int i = 0; i < z->ncases; i++) order[i] = i;
+    for (int i = 1; i < z->ncases; i++)
+      for (int j = i; j > 0 && z->cases[order[j]].mach < z->cases[order[j - 1]].mach; j--) {
+        int t = order[j]; order[j] = order[j - 1]; order[j - 1] = t;
+      }
+    for (int i = 0; i < z->ncases; i++)
+      cond[i] = (hq_sizing_condition){z->cases[order[i]].alpha, z->cases[order[i]].mach, z->cases[order[i]].factor};
+    st = hq_sizing_candidates_from_lattice(g, NULL, &rg, 2, z->ncases, cond, z->area, power, d);
+    for (int i = 0; !st && i < z->ncases; i++)
+      memcpy(&z->power[(size_t)order[i] * ncol * 2], &power[(size_t)i * ncol * 2], ncol * 2 * sizeof *power);
+  }
+  free(order);
+  hq_avl_free(g);
+  /* each problem: its cases' needs and powers, packed */
+  for (int p = 0; !st && p < z->nproblems; p++) {
+    hq_study_sizing_problem *P = &z->problem[p];
+    for (int i = 0; i < z->ncases; i++)
+      if (p == a->ndatasets || z->cases[i].dataset == a->datasets[p]) P->cases[P->ncases++] = i;
+    if (!P->ncases) continue;
+    for (int j = 0; j < P->ncases; j++) {
+      const hq_study_sizing_case *k = &z->cases[P->cases[j]];
+      need[2 * j] = k->need[0], need[2 * j + 1] = k->need[1];
+      limit[j] = k->limit;
+      memcpy(&power[(size_t)j * ncol * 2], &z->power[(size_t)P->cases[j] * ncol * 2], ncol * 2 * sizeof *power);
+    }
+    hq_sizing_problem prob = {cfg->nparts, cfg->nhinges, P->ncases, 2, z->area, power, need, limit};
+    int axis = -1, c = hq_sizing_unmet(&prob, &axis);
+    if (c >= 0) { P->unmet_case = P->cases[c], P->unmet_axis = axis; continue; }
+    hq_sizing_options o;
+    hq_sizing_options_default(&o);
+    o.max_surfaces = cfg->max_surfaces;
+    o.max_nodes = cfg->max_nodes;
+    hq_sizing_stats stats;
+    if ((st = hq_sizing_optimal(&prob, &o, &P->optimal, &stats, d))) break;
+    P->optimal_found = stats.found, P->optimal_complete = stats.complete, P->nodes = stats.nodes;
+    if ((st = hq_sizing_sequential(&prob, cfg->aileron_travel, &P->sequential, &P->sequential_found, d))) break;
+  }
+  free(cond), free(need), free(limit), free(power);
+  if (!st) z->done = 1;
+  return st;
+}
+
+void hq_study_sizing_free(hq_study_sizing *z)
+{
+  if (!z) return;
+  free(z->cases);
+  free(z->area);
+  free(z->power);
+  for (int p = 0; p < z->nproblems; p++) free(z->problem[p].cases);
+  free(z);
+}

@@ -1,0 +1,121 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Sizing as a step of a study (tests/study/data/sizing_small.yaml: the Flying-V at M 0.6, both
+ * datasets, the trim margin and the pull-up with their elevator searches, bank-to-bank with its
+ * aileron search, the method's region). The cases are the searches met, each need the moment its
+ * control made at the factor found (|derivative x deflection|, recomputed here from the search),
+ * a roll case with the trim's pitch; a search not met at any factor is counted out, not hidden.
+ * Every layout found meets every case by a route written here: each surface as one region of the
+ * lattice over its own span (not the sum of the study's parts) at the case's alpha and Mach, times
+ * the dataset's calibration, the shared travel split over the linear programme's vertices; and
+ * the optimal layout is never larger than the sequential one. */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <string.h>
+
+#include "check.h"
+#include "hqkit/study/run.h"
+
+#define DEG (M_PI / 180.0)
+
+/* pitch and roll power of one surface (y0..y1, hinge xh) at a case, from one lattice region */
+static void surface_power(const hq_avl *g, double y0, double y1, double xh, double alpha, double mach, double pw[2])
+{
+  hq_vlm_options vo;
+  hq_vlm_options_default(&vo);
+  vo.mach = mach;
+  hq_vlm *v = NULL;
+  hq_diag d;
+  pw[0] = pw[1] = NAN;
+  if (hq_vlm_alloc(g, &vo, &v, &d)) { CHECK(0); return; }
+  hq_vlm_cond c;
+  hq_vlm_cond_init(v, &c, alpha);
+  double col[HQ_VLM_NCOEF];
+  for (int a = 0; a < 2; a++) {
+    hq_vlm_region r = {0, y0 / 32.0, y1 / 32.0, 1, 1, &xh, a == 0 ? 1.0 : -1.0};  /* the wing's arc is y / 32 m */
+    CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
+    pw[a] = fabs(col[a == 0 ? HQ_VLM_CM : HQ_VLM_CROLL_B]);
+  }
+  hq_vlm_free(v);
+}
+
+/* the layout meets the case: the shared surfaces' travel over the vertices (each all pitch or
+ * all roll, or one fractional) */
+static int meets(int n, const double (*pw)[2], const unsigned *axes, const double need[2], double L)
+{
+  double P = 0, R = 0, sp[4], sr[4];
+  int ns = 0;
+  for (int k = 0; k < n; k++) {
+    if (axes[k] == 1) P += pw[k][0] * L;
+    else if (axes[k] == 2) R += pw[k][1] * L;
+    else sp[ns] = pw[k][0], sr[ns] = pw[k][1], ns++;
+  }
+  for (int m = 0; m < (1 << ns); m++)
+    for (int f = -1; f < ns; f++) {
+      double p = P, r = R;
+      for (int k = 0; k < ns; k++)
+        if (k != f) { if (m >> k & 1) p += sp[k] * L; else r += sr[k] * L; }
+      if (f >= 0) {
+        double a = sp[f] > 0 ? fmin(L, fmax(0, (need[0] - p) / sp[f])) : 0;
+        p += sp[f] * a, r += sr[f] * (L - a);
+      }
+      if (p >= need[0] * (1 - 1e-9) && r >= need[1] * (1 - 1e-9)) return 1;
+    }
+  return 0;
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  hq_diag d;
+  hq_analysis *a = hq_analysis_load("tests/study/data/sizing_small.yaml", &d);
+  CHECK(a != NULL);
+  if (!a) { fprintf(stderr, "%s:%d:%d %s\n", d.file, d.line, d.column, d.message); CHECK_DONE(); }
+  CHECK(a->sizing.enabled && a->sizing.nparts == 8 && a->sizing.nhinges == 4 && a->sizing.calibration[1] >= 0);
+  hq_study s;
+  CHECK(hq_study_run(a, 1, &s, &d) == HQ_OK);
+  const hq_study_sizing *z = s.sizing;
+  CHECK(z && z->done && z->nproblems == 3);
+  if (!z || !z->done) { hq_study_free(&s); hq_analysis_free(a); CHECK_DONE(); }
+  /* the cases: every search of the two controls either a case or counted out */
+  int counted = 0;
+  for (int i = 0; i < s.nsearches; i++) counted += s.searches[i].result.verdict != HQ_AUTHORITY_NOT_MET;
+  CHECK(z->ncases == counted && z->problem[2].ncases == z->ncases);
+  CHECK(z->problem[2].nunsized == s.nsearches - counted);
+  for (int i = 0; i < z->ncases; i++) {
+    const hq_study_sizing_case *k = &z->cases[i];
+    const hq_authority_result *r = &s.searches[k->search].result;
+    double want = r->verdict == HQ_AUTHORITY_NOT_NEEDED ? 0 : fabs(r->derivative[k->axis == 0 ? 1 : 0] * r->deflection);
+    CHECK_REL(k->need[k->axis], want, 1e-15, 0);
+    CHECK(k->limit > 0 && k->limit <= a->sizing.limit);
+    if (k->axis == 1) CHECK(k->trim_search >= 0 && k->need[0] > 0);
+  }
+  hq_avl *g = NULL;
+  CHECK(hq_avl_read(a->geometry_path, &g, &d) == HQ_OK);
+  for (int p = 0; g && p < z->nproblems; p++) {
+    const hq_study_sizing_problem *P = &z->problem[p];
+    CHECK(P->optimal_found && P->sequential_found && P->optimal_complete);
+    if (!P->optimal_found) continue;
+    CHECK(P->optimal.area <= P->sequential.area * (1 + 1e-12));
+    printf("%s: optimal %.4f m^2, sequential %.4f m^2, margin %.4f\n", P->label, P->optimal.area, P->sequential.area,
+           P->optimal.margin);
+    for (int j = 0; j < P->ncases; j++) {
+      const hq_study_sizing_case *k = &z->cases[P->cases[j]];
+      for (int which = 0; which < 2; which++) {
+        const hq_sizing_layout *l = which ? &P->sequential : &P->optimal;
+        double pw[HQ_SIZING_MAX_SURFACES][2];
+        unsigned axes[HQ_SIZING_MAX_SURFACES];
+        for (int u = 0; u < l->nsurf; u++) {
+          surface_power(g, z->y[l->surf[u].s0], z->y[l->surf[u].s1 + 1], a->sizing.xhinge[l->surf[u].hinge], k->alpha,
+                        k->mach, pw[u]);
+          pw[u][0] *= k->factor, pw[u][1] *= k->factor;
+          axes[u] = l->surf[u].axes;
+        }
+        CHECK(meets(l->nsurf, (const double(*)[2])pw, axes, k->need, k->limit));
+      }
+    }
+  }
+  hq_avl_free(g);
+  hq_study_free(&s);
+  hq_analysis_free(a);
+  CHECK_DONE();
+}
