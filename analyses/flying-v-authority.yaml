@@ -45,10 +45,20 @@
 # - The search: factors up to 8 (8 times the data's effectiveness), bisected to 0.2 % of k.
 # - Lowest trimmable speed (level flight at sea level, every configuration flown): reported in
 #   the HQ-Level report (the approach and rotation manoeuvres find their own from their condition).
+# - Sizing (issue 11, under way; analyses/README.md `sizing:`): the method's discretisation of the
+#   outer wing's trailing edge (method.md section 8: 8 parts of 2.8 % b = 1.82 m from the tip at
+#   y 32 m inboard, hinges at x/c 0.95, 0.85, 0.75, 0.65), sized against the needs of the elevator
+#   and aileron searches above (each within the travel its control used, at most 25 deg; a roll
+#   case with the trim margin's pitch), the rans-calibrated cases with the k_surface factor the
+#   dataset scales the lattice's control derivatives by. The sequential procedure sizes its
+#   aileron for 15 deg (method.md section 8). The winglet rudders, the flap and the drag rudder
+#   are not sized here yet, and no layout is re-flown: the layouts are the sizing's answer to the
+#   needs, not yet verified in flight.
 hqkit_analysis: 1
 name: flying-v-authority
 description: Flying-V (hqkit representative model) sizing manoeuvres and minimum control authority at the eight conditions of method.md section 3, forw0 (MLW_forw0, MTOW_forw0), vlm and rans-calibrated, flap 40 deg (MLW) / 20 deg (MTOW) at sea level
 model: ../models/flying-v/flying-v.yaml
+geometry: ../models/flying-v/flying-v.avl
 output: ../reports/flying-v-authority
 aircraft_class: III
 category: B
@@ -82,3 +92,8 @@ conditions:
   - {name: M 0.60 MTOW, mach: 0.6, altitude: 7650 m, mass_case: MTOW_forw0}
   - {name: M 0.70 MTOW, mach: 0.7, altitude: 9750 m, mass_case: MTOW_forw0}
   - {name: M 0.85 MTOW, mach: 0.85, altitude: 11225 m, mass_case: MTOW_forw0}
+sizing:
+  region: {surface: Wing, from: 17.44 m, to: 32 m, parts: 8, hinges: [0.95, 0.85, 0.75, 0.65]}
+  limit: 25 deg
+  aileron_travel: 15 deg
+  calibration: {rans-calibrated: k_surface}

@@ -70,10 +70,11 @@ hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep)
     if (P->optimal_found && P->sequential_found)
       fprintf(f, "- %s: the optimal layout is %.1f %% smaller than the sequential one (%d cases).\n", P->label,
               100 * (1 - P->optimal.area / P->sequential.area), P->ncases);
-    if (P->unmet_case >= 0) {
+    if (P->nunmet) {
       case_name(a, s, z->cases[P->unmet_case].search, cn, sizeof cn);
-      fprintf(f, "- %s: no layout: %s needs more %s than the whole region gives.\n", P->label, cn,
-              P->unmet_axis == 0 ? "pitch" : "roll");
+      fprintf(f, "- %s: no layout of this region meets %d case%s, set aside: the first, %s, needs more %s than "
+                 "every part at its best hinge gives; the layouts above meet the other %d.\n", P->label, P->nunmet,
+              P->nunmet == 1 ? "" : "s", cn, P->unmet_axis == 0 ? "pitch" : "roll", P->ncases);
     }
     if (P->nunsized) {
       case_name(a, s, P->first_unsized, cn, sizeof cn);
@@ -170,6 +171,7 @@ hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep)
     hq_json_key(&j, "cases"); hq_json_string(&j, P->label);
     hq_json_key(&j, "ncases"); hq_json_int(&j, P->ncases);
     hq_json_key(&j, "left_out"); hq_json_int(&j, P->nunsized);
+    hq_json_key(&j, "beyond_region"); hq_json_int(&j, P->nunmet);
     hq_json_key(&j, "optimal"); layout_json(&j, a, s, z, P, P->optimal_found, P->optimal_complete, &P->optimal);
     hq_json_key(&j, "sequential"); layout_json(&j, a, s, z, P, P->sequential_found, 1, &P->sequential);
     hq_json_end_object(&j);

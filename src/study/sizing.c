@@ -173,8 +173,20 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
       memcpy(&power[(size_t)j * ncol * 2], &z->power[(size_t)P->cases[j] * ncol * 2], ncol * 2 * sizeof *power);
     }
     hq_sizing_problem prob = {cfg->nparts, cfg->nhinges, P->ncases, 2, z->area, power, need, limit};
-    int axis = -1, c = hq_sizing_unmet(&prob, &axis);
-    if (c >= 0) { P->unmet_case = P->cases[c], P->unmet_axis = axis; continue; }
+    /* a case beyond the whole region (every part at its best hinge) is named and set aside: the
+     * layouts are those of the rest */
+    for (int axis = -1, c; (c = hq_sizing_unmet(&prob, &axis)) >= 0;) {
+      if (!P->nunmet++) P->unmet_case = P->cases[c], P->unmet_axis = axis;
+      for (int j = c + 1; j < P->ncases; j++) {
+        P->cases[j - 1] = P->cases[j];
+        need[2 * (j - 1)] = need[2 * j], need[2 * (j - 1) + 1] = need[2 * j + 1];
+        limit[j - 1] = limit[j];
+        memmove(&power[(size_t)(j - 1) * ncol * 2], &power[(size_t)j * ncol * 2], ncol * 2 * sizeof *power);
+      }
+      prob.ncase = --P->ncases;
+      if (!P->ncases) break;
+    }
+    if (!P->ncases) continue;
     hq_sizing_options o;
     hq_sizing_options_default(&o);
     o.max_surfaces = cfg->max_surfaces;

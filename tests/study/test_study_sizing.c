@@ -7,7 +7,8 @@
  * Every layout found meets every case by a route written here: each surface as one region of the
  * lattice over its own span (not the sum of the study's parts) at the case's alpha and Mach, times
  * the dataset's calibration, the shared travel split over the linear programme's vertices; and
- * the optimal layout is never larger than the sequential one. */
+ * the optimal layout is never larger than the sequential one. A region too small for some cases
+ * names them and sets them aside. */
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <string.h>
@@ -115,6 +116,19 @@ int main(void)
     }
   }
   hq_avl_free(g);
+  hq_study_free(&s);
+  /* a region too small for some case (the tip's last 1.5 m at x/c 0.95): those cases are named and
+   * set aside, never hidden, and the count adds up */
+  a->sizing.y0 = 30.5, a->sizing.nparts = 1, a->sizing.nhinges = 1;
+  CHECK(hq_study_run(a, 1, &s, &d) == HQ_OK);
+  z = s.sizing;
+  CHECK(z && z->done);
+  for (int p = 0; z && p < z->nproblems; p++) {
+    const hq_study_sizing_problem *P = &z->problem[p];
+    printf("%s, tip region: %d cases beyond it, %d sized\n", P->label, P->nunmet, P->ncases);
+    CHECK(P->nunmet > 0 && P->unmet_case >= 0 && (P->unmet_axis == 0 || P->unmet_axis == 1));
+    CHECK(P->nunmet + P->ncases == (p < 2 ? z->ncases / 2 : z->ncases));
+  }
   hq_study_free(&s);
   hq_analysis_free(a);
   CHECK_DONE();

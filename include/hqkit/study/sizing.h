@@ -44,7 +44,9 @@ typedef struct {
   int optimal_found, optimal_complete, sequential_found;
   long nodes;
   hq_sizing_layout optimal, sequential;
-  int unmet_case, unmet_axis;  /* a case no layout of the region can meet (index into cases), or -1 */
+  int nunmet;                  /* cases beyond the whole region (every part at its best hinge), set aside:
+                                  the layouts meet the others */
+  int unmet_case, unmet_axis;  /* the first of them (index into cases) and its axis, or -1 */
 } hq_study_sizing_problem;
 
 typedef struct hq_study_sizing {
