@@ -51,9 +51,11 @@
 #   and aileron searches above (each within the travel its control used, at most 25 deg; a roll
 #   case with the trim margin's pitch), the rans-calibrated cases with the k_surface factor the
 #   dataset scales the lattice's control derivatives by. The sequential procedure sizes its
-#   aileron for 15 deg (method.md section 8). The winglet rudders, the flap and the drag rudder
-#   are not sized here yet, and no layout is re-flown: the layouts are the sizing's answer to the
-#   needs, not yet verified in flight.
+#   aileron for 15 deg (method.md section 8). The winglet rudder over the whole winglet (6.52 m
+#   along it) with hinges x/c 0.8 to 0.5, from the rudder searches (one engine out, the sideslip),
+#   k_rudder on rans-calibrated; the method keeps its span and varies the hinge. The flap and the
+#   drag rudder are not sized here, and no layout is re-flown: the layouts are the sizing's answer
+#   to the needs, not yet verified in flight.
 hqkit_analysis: 1
 name: flying-v-authority
 description: Flying-V (hqkit representative model) sizing manoeuvres and minimum control authority at the eight conditions of method.md section 3, forw0 (MLW_forw0, MTOW_forw0), vlm and rans-calibrated, flap 40 deg (MLW) / 20 deg (MTOW) at sea level
@@ -97,3 +99,6 @@ sizing:
   limit: 25 deg
   aileron_travel: 15 deg
   calibration: {rans-calibrated: k_surface}
+  rudder:
+    region: {surface: Winglet, from: 0 m, to: 6.5192 m, parts: 1, hinges: [0.8, 0.7, 0.6, 0.5]}
+    calibration: {rans-calibrated: k_rudder}

@@ -128,7 +128,8 @@ typedef struct {
  * ([((c * nhinge + h) * nstrip + s) * naxes + a], per rad, the lattice's derivatives times the
  * case's factor): for naxes 2, the pitching moment Cm of the part with its image moved alike and
  * the body rolling moment Cl with the image moved opposite (the region's own sgndup is not used);
- * for naxes 1, the body yawing moment Cn with the region's sgndup (a winglet's rudders). One
+ * for naxes 1, the body yawing moment Cn with the region's sgndup (a mirrored fin pair's rudders
+ * move the same way with -1). One
  * lattice per run of cases at the same Mach (Prandtl-Glauert); the geometry's own Mach is not
  * used. Errors: the lattice's (a bad region: HQ_EINPUT), HQ_EUSAGE for a bad case. */
 hq_status hq_sizing_candidates_from_lattice(const hq_avl *g, const hq_vlm_options *o, const hq_vlm_region *rg, int naxes,

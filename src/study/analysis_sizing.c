@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The analysis key `sizing:` (analyses/README.md): the region of the geometry's trailing edge,
  * its parts and hinges, the deflection limits, the controls whose searches give the needs and
- * each dataset's calibration table. Every value is checked here, with file:line:column. */
+ * each dataset's calibration table; optionally the winglet's rudder region (yaw). Every value is checked here, with file:line:column. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,10 +12,10 @@
 
 #define DEG (M_PI / 180.0)
 
-/* The region: `region: {surface: Wing, from: 17.44 m, to: 32 m, parts: 8, hinges: [0.95, 0.85]}`. */
-static hq_status read_region(const hq_yread *r, hq_analysis *a, hq_ynode *n)
+/* A region: `region: {surface: Wing, from: 17.44 m, to: 32 m, parts: 8, hinges: [0.95, 0.85]}`. */
+static hq_status read_region(const hq_yread *r, hq_analysis_sizing_region *z, hq_ynode *n)
 {
-  hq_analysis_sizing *z = &a->sizing;
+  z->enabled = 1;
   hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, "sizing: region");
   hq_ynode *v;
   if (st || (st = hq_yread_key_text(r, n, "surface", z->surface, sizeof z->surface)) ||
@@ -50,10 +50,10 @@ static hq_status read_region(const hq_yread *r, hq_analysis *a, hq_ynode *n)
   return hq_ynode_check_keys(r->doc, n, "sizing: region", keys, r->d);
 }
 
-/* The region must lie on a surface of the geometry, within its span. */
-static hq_status check_geometry(const hq_yread *r, hq_analysis *a, hq_ynode *n)
+/* A region must lie on a surface of the geometry, within its span (the y-z arc of its sections). */
+static hq_status check_geometry(const hq_yread *r, const hq_analysis *a, const hq_analysis_sizing_region *z,
+                                hq_ynode *n, hq_ynode *rg)
 {
-  hq_analysis_sizing *z = &a->sizing;
   if (!a->geometry_path[0])
     return hq_ynode_error(r->doc, n, r->d, "sizing: needs the study's 'geometry:' (the .avl file of the lattice)");
   hq_avl *g = NULL;
@@ -64,26 +64,56 @@ static hq_status check_geometry(const hq_yread *r, hq_analysis *a, hq_ynode *n)
   const hq_avl_surface *S = NULL;
   for (int i = 0; i < g->nsurface; i++)
     if (strcmp(g->surfaces[i].name, z->surface) == 0) S = &g->surfaces[i];
-  hq_ynode *rg = hq_ynode_get(n, "region");
   if (!S) {
     st = hq_ynode_error(r->doc, hq_ynode_get(rg, "surface"), r->d, "sizing: region: the geometry has no surface '%s'",
                         z->surface);
   } else {
-    double lo = INFINITY, hi = -INFINITY;
-    for (int k = 0; k < S->nsection; k++) lo = fmin(lo, S->sections[k].xle[1]), hi = fmax(hi, S->sections[k].xle[1]);
-    if (z->y0 < lo - 1e-9 || z->y1 > hi + 1e-9)
-      st = hq_ynode_error(r->doc, rg, r->d, "sizing: region: y %g to %g m is not within the surface '%s' (y %g to %g m)",
-                          z->y0, z->y1, z->surface, lo, hi);
+    double total = 0;
+    for (int k = 1; k < S->nsection; k++)
+      total += hypot(S->sections[k].xle[1] - S->sections[k - 1].xle[1], S->sections[k].xle[2] - S->sections[k - 1].xle[2]);
+    if (z->y0 < -1e-9 || z->y1 > total + 1e-9)
+      st = hq_ynode_error(r->doc, rg, r->d, "sizing: region: %g to %g m is not within the surface '%s' (0 to %g m "
+                          "along it)", z->y0, z->y1, z->surface, total);
   }
   hq_avl_free(g);
   return st;
+}
+
+/* `calibration: {dataset: table}` of a region. */
+static hq_status read_calibration(const hq_yread *r, const hq_analysis *a, hq_ynode *v, hq_analysis_sizing_region *z)
+{
+  hq_status st = hq_yread_expect(r, v, HQ_YNODE_MAPPING, "sizing: calibration");
+  if (st) return st;
+  for (int i = 0; i < v->n; i++) {
+    hq_ynode *kn = v->keys[i], *tn = v->items[i];
+    int ds = hq_model_dataset(a->model, kn->text), slot = -1;
+    for (int k = 0; k < a->ndatasets; k++)
+      if (a->datasets[k] == ds) slot = k;
+    if (ds < 0 || slot < 0)
+      return hq_ynode_error(r->doc, kn, r->d, "sizing: calibration: '%s' is not a dataset of the study", kn->text);
+    if ((st = hq_yread_scalar(r, tn, "sizing: calibration"))) return st;
+    int t = hq_model_table_index(a->model, tn->text);
+    if (t < 0) return hq_ynode_error(r->doc, tn, r->d, "sizing: calibration: the model has no table '%s'", tn->text);
+    z->calibration[slot] = t;
+  }
+  return HQ_OK;
+}
+
+/* The control must be searched by some manoeuvre of the study. */
+static hq_status check_searched(const hq_yread *r, const hq_analysis *a, hq_ynode *n, const char *key, const char *ctl)
+{
+  for (int m = 0; m < a->nmanoeuvres; m++)
+    for (int k = 0; k < a->manoeuvres[m].ncontrols; k++)
+      if (strcmp(a->manoeuvres[m].control[k], ctl) == 0) return HQ_OK;
+  return hq_ynode_error(r->doc, hq_ynode_get(n, key) ? hq_ynode_get(n, key) : n, r->d, "sizing: no manoeuvre of the study "
+                        "searches the authority of '%s' (the %s needs come from those searches)", ctl, key);
 }
 
 hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n)
 {
   hq_analysis_sizing *z = &a->sizing;
   memset(z, 0, sizeof *z);
-  for (int k = 0; k < HQ_ANALYSIS_MAX_LIST; k++) z->calibration[k] = -1;
+  for (int k = 0; k < HQ_ANALYSIS_MAX_LIST; k++) z->wing.calibration[k] = z->rudder.calibration[k] = -1;
   if (!n) return HQ_OK;
   hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, "sizing");
   if (st) return st;
@@ -95,12 +125,14 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
   z->max_nodes = 100000000;
   snprintf(z->pitch, sizeof z->pitch, "elevator");
   snprintf(z->roll, sizeof z->roll, "aileron");
+  snprintf(z->yaw, sizeof z->yaw, "rudder");
   hq_ynode *v;
-  if ((st = hq_yread_require(r, n, "region", "sizing", &v)) || (st = read_region(r, a, v)) ||
+  if ((st = hq_yread_require(r, n, "region", "sizing", &v)) || (st = read_region(r, &z->wing, v)) ||
       (st = hq_yread_key_quantity(r, n, "limit", HQ_DIM_ANGLE, 0, &z->limit)) ||
       (st = hq_yread_key_quantity(r, n, "aileron_travel", HQ_DIM_ANGLE, 0, &z->aileron_travel)) ||
       (st = hq_yread_key_name(r, n, "pitch", 0, z->pitch, sizeof z->pitch)) ||
-      (st = hq_yread_key_name(r, n, "roll", 0, z->roll, sizeof z->roll)))
+      (st = hq_yread_key_name(r, n, "roll", 0, z->roll, sizeof z->roll)) ||
+      (st = hq_yread_key_name(r, n, "yaw", 0, z->yaw, sizeof z->yaw)))
     return st;
   if (!(z->limit > 0 && z->limit < M_PI / 2))
     return hq_ynode_error(r->doc, hq_ynode_get(n, "limit"), r->d, "sizing: limit: a surface needs a deflection limit "
@@ -116,35 +148,22 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
       return hq_ynode_error(r->doc, v, r->d, "sizing: max_surfaces must be 1 to 4, got '%s'", v->text);
     z->max_surfaces = (int)k;
   }
-  /* the controls must be searched by some manoeuvre of the study */
-  const char *ctl[2] = {z->pitch, z->roll}, *key[2] = {"pitch", "roll"};
-  for (int c = 0; c < 2; c++) {
-    int found = 0;
-    for (int m = 0; m < a->nmanoeuvres; m++)
-      for (int k = 0; k < a->manoeuvres[m].ncontrols; k++) found |= strcmp(a->manoeuvres[m].control[k], ctl[c]) == 0;
-    if (!found)
-      return hq_ynode_error(r->doc, hq_ynode_get(n, key[c]) ? hq_ynode_get(n, key[c]) : n, r->d, "sizing: no manoeuvre "
-                            "of the study searches the authority of '%s' (the %s needs come from those searches)", ctl[c],
-                            key[c]);
+  if ((st = check_searched(r, a, n, "pitch", z->pitch)) || (st = check_searched(r, a, n, "roll", z->roll))) return st;
+  if ((v = hq_ynode_get(n, "calibration")) && (st = read_calibration(r, a, v, &z->wing))) return st;
+  hq_ynode *rud = hq_ynode_get(n, "rudder");
+  if (rud) { /* `rudder: {region: ..., calibration: ...}`: the winglet's yaw */
+    hq_ynode *rr;
+    if ((st = hq_yread_expect(r, rud, HQ_YNODE_MAPPING, "sizing: rudder")) ||
+        (st = hq_yread_require(r, rud, "region", "sizing: rudder", &rr)) || (st = read_region(r, &z->rudder, rr)) ||
+        (st = check_searched(r, a, n, "yaw", z->yaw)))
+      return st;
+    if ((v = hq_ynode_get(rud, "calibration")) && (st = read_calibration(r, a, v, &z->rudder))) return st;
+    static const char *const rkeys[] = {"region", "calibration", NULL};
+    if ((st = hq_ynode_check_keys(r->doc, rud, "sizing: rudder", rkeys, r->d))) return st;
   }
-  /* calibration: {dataset: table} */
-  if ((v = hq_ynode_get(n, "calibration"))) {
-    if ((st = hq_yread_expect(r, v, HQ_YNODE_MAPPING, "sizing: calibration"))) return st;
-    for (int i = 0; i < v->n; i++) {
-      hq_ynode *kn = v->keys[i], *tn = v->items[i];
-      int ds = hq_model_dataset(a->model, kn->text), slot = -1;
-      for (int k = 0; k < a->ndatasets; k++)
-        if (a->datasets[k] == ds) slot = k;
-      if (ds < 0 || slot < 0)
-        return hq_ynode_error(r->doc, kn, r->d, "sizing: calibration: '%s' is not a dataset of the study", kn->text);
-      if ((st = hq_yread_scalar(r, tn, "sizing: calibration"))) return st;
-      int t = hq_model_table_index(a->model, tn->text);
-      if (t < 0) return hq_ynode_error(r->doc, tn, r->d, "sizing: calibration: the model has no table '%s'", tn->text);
-      z->calibration[slot] = t;
-    }
-  }
-  static const char *const keys[] = {"region", "limit", "aileron_travel", "max_surfaces", "pitch", "roll", "calibration",
-                                     NULL};
+  static const char *const keys[] = {"region", "limit", "aileron_travel", "max_surfaces", "pitch", "roll", "yaw",
+                                     "calibration", "rudder", NULL};
   if ((st = hq_ynode_check_keys(r->doc, n, "sizing", keys, r->d))) return st;
-  return check_geometry(r, a, n);
+  if ((st = check_geometry(r, a, &z->wing, n, hq_ynode_get(n, "region")))) return st;
+  return rud ? check_geometry(r, a, &z->rudder, n, hq_ynode_get(rud, "region")) : HQ_OK;
 }

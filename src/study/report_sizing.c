@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The sizing report (hqkit/study/sizing.h): sizing.md (the region, the layouts per dataset and
- * for both, optimal and the method's sequential side by side, the cases with their needs),
- * sizing.csv (one row per surface of each layout) and sizing.json (stable keys, analyses/README.md). */
+/* The sizing report (hqkit/study/sizing.h): sizing.md (per region, the wing's and the rudder's:
+ * the layouts per dataset and for both, optimal and the method's sequential side by side, the
+ * cases with their needs), sizing.csv (one row per surface of each layout) and sizing.json (stable
+ * keys, analyses/README.md). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -11,7 +12,10 @@
 
 #define DEG (180.0 / M_PI)
 
-static const char *axes_name(unsigned ax) { return ax == 3 ? "elevon (pitch and roll)" : ax == 1 ? "elevator" : "aileron"; }
+static const char *function_name(const hq_study_sizing *z, unsigned ax)
+{
+  return z->naxes == 1 ? "rudder" : ax == 3 ? "elevon" : ax == 1 ? "elevator" : "aileron";
+}
 
 /* "manoeuvre at condition, mass case (dataset)" of a search */
 static void case_name(const hq_analysis *a, const hq_study *s, int search, char *out, size_t n)
@@ -30,34 +34,34 @@ static void layout_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
   if (!found) { fprintf(f, "no layout | - | - | - |\n"); return; }
   for (int k = 0; k < l->nsurf; k++) {
     const hq_sizing_surface *u = &l->surf[k];
-    fprintf(f, "%sy %.2f to %.2f m, x/c %.2f, %s", k ? "; " : "", z->y[u->s0], z->y[u->s1 + 1],
-            a->sizing.xhinge[u->hinge], axes_name(u->axes));
+    fprintf(f, "%s%.2f to %.2f m, x/c %.2f, %s", k ? "; " : "", z->y[u->s0], z->y[u->s1 + 1],
+            z->region->xhinge[u->hinge], function_name(z, u->axes));
   }
   char cn[400] = "-";
   if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
   fprintf(f, " | %.3f%s | %.1f %% | %s |\n", l->area, proven ? "" : " (best found, not proven least)", 100 * l->margin, cn);
 }
 
-hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep)
+/* One region's layouts, notes and cases. */
+static void region_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq_study_sizing *z)
 {
-  const hq_analysis *a = rep->a;
-  const hq_study *s = rep->s;
-  const hq_study_sizing *z = s->sizing;
-  const hq_analysis_sizing *c = &a->sizing;
-  fprintf(f, "# Control-surface sizing: %s\n\n", a->name);
-  fprintf(f, "Region: surface %s of %s, y %.2f to %.2f m in %d equal parts, hinges at x/c", c->surface,
-          hq_path_base_name(a->geometry_path), c->y0, c->y1, c->nparts);
+  const hq_analysis_sizing_region *c = z->region;
+  fprintf(f, "## %s\n\nRegion: surface %s of %s, %.2f to %.2f m along it in %d equal parts, hinges at x/c",
+          z->naxes == 2 ? "Outer wing: pitch and roll" : "Rudder: yaw", c->surface, hq_path_base_name(a->geometry_path),
+          c->y0, c->y1, c->nparts);
   for (int h = 0; h < c->nhinges; h++) fprintf(f, "%s %.2f", h ? "," : "", c->xhinge[h]);
-  fprintf(f, "; every case within %.1f deg at most, the sequential procedure's aileron sized for %.1f deg (spec/method.md "
-             "section 8), each case within the travel its search's control used. Needs: the moment the searches of '%s' (pitch) and '%s' (roll) found each control must make, "
-             "a roll case with the trim's pitch at its point (hqkit/study/sizing.h). Regenerate with hqkit run %s.\n\n",
-          c->limit * DEG, c->aileron_travel * DEG, c->pitch, c->roll, a->path);
+  if (z->naxes == 2)
+    fprintf(f, ". Needs: the searches of '%s' (pitch) and '%s' (roll), a roll case with the trim's pitch at its point.\n\n",
+            a->sizing.pitch, a->sizing.roll);
+  else
+    fprintf(f, ". Needs: the searches of '%s' (yaw); the sequential layout is the method's: the whole span at the "
+               "hinge of least area that meets every case.\n\n", a->sizing.yaw);
   if (!z->done) {
-    fprintf(f, "Not sized: %s.\n", z->message);
-    return ferror(f) ? HQ_EIO : HQ_OK;
+    fprintf(f, "Not sized: %s.\n\n", z->message);
+    return;
   }
-  fprintf(f, "## Layouts\n\n| cases | layout | surfaces (per side) | area, both sides (m^2) | worst margin | critical case |\n"
-             "|---|---|---|---|---|---|\n");
+  fprintf(f, "| cases | layout | surfaces (per side, m along the surface) | area, both sides (m^2) | worst margin | "
+             "critical case |\n|---|---|---|---|---|---|\n");
   for (int p = 0; p < z->nproblems; p++) {
     const hq_study_sizing_problem *P = &z->problem[p];
     layout_md(f, a, s, z, P, "optimal", P->optimal_found, P->optimal_complete, &P->optimal);
@@ -74,7 +78,7 @@ hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep)
       case_name(a, s, z->cases[P->unmet_case].search, cn, sizeof cn);
       fprintf(f, "- %s: no layout of this region meets %d case%s, set aside: the first, %s, needs more %s than "
                  "every part at its best hinge gives; the layouts above meet the other %d.\n", P->label, P->nunmet,
-              P->nunmet == 1 ? "" : "s", cn, P->unmet_axis == 0 ? "pitch" : "roll", P->ncases);
+              P->nunmet == 1 ? "" : "s", cn, z->naxes == 1 ? "yaw" : P->unmet_axis == 0 ? "pitch" : "roll", P->ncases);
     }
     if (P->nunsized) {
       case_name(a, s, P->first_unsized, cn, sizeof cn);
@@ -82,43 +86,65 @@ hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep)
               P->nunsized == 1 ? "" : "es", cn, s->searches[P->first_unsized].result.reason);
     }
   }
-  fprintf(f, "\n## Cases\n\n| case | pitch need (Cm) | roll need (Cl) | within (deg) | alpha (deg) | Mach | calibration |\n"
-             "|---|---|---|---|---|---|---|\n");
+  if (z->naxes == 2)
+    fprintf(f, "\n| case | pitch need (Cm) | roll need (Cl) | within (deg) | alpha (deg) | Mach | calibration |\n"
+               "|---|---|---|---|---|---|---|\n");
+  else
+    fprintf(f, "\n| case | yaw need (Cn) | within (deg) | alpha (deg) | Mach | calibration |\n|---|---|---|---|---|---|\n");
   for (int i = 0; i < z->ncases; i++) {
     const hq_study_sizing_case *k = &z->cases[i];
     char cn[400];
     case_name(a, s, k->search, cn, sizeof cn);
-    fprintf(f, "| %s | %.5f | %.5f | %.2f | %.2f | %.3f | %.3f |\n", cn, k->need[0], k->need[1], k->limit * DEG,
-            k->alpha * DEG, k->mach, k->factor);
+    fprintf(f, "| %s | %.5f", cn, k->need[0]);
+    if (z->naxes == 2) fprintf(f, " | %.5f", k->need[1]);
+    fprintf(f, " | %.2f | %.2f | %.3f | %.3f |\n", k->limit * DEG, k->alpha * DEG, k->mach, k->factor);
   }
+  fprintf(f, "\n");
+}
+
+hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep)
+{
+  const hq_analysis *a = rep->a;
+  const hq_study *s = rep->s;
+  const hq_analysis_sizing *c = &a->sizing;
+  fprintf(f, "# Control-surface sizing: %s\n\n", a->name);
+  fprintf(f, "Every case within the travel its search's control used (at most %.1f deg); the sequential procedure's "
+             "aileron sized for %.1f deg (spec/method.md section 8). A case's need is the moment its control made at the "
+             "factor found; the regions' powers the lattice's, times each dataset's calibration (hqkit/study/sizing.h). "
+             "Regenerate with hqkit run %s.\n\n", c->limit * DEG, c->aileron_travel * DEG, a->path);
+  region_md(f, a, s, s->sizing);
+  if (s->sizing->rudder) region_md(f, a, s, s->sizing->rudder);
   return ferror(f) ? HQ_EIO : HQ_OK;
 }
 
-static void layout_csv(FILE *f, const hq_analysis *a, const hq_study_sizing *z, const hq_study_sizing_problem *P,
-                       const char *what, int found, int proven, const hq_sizing_layout *l)
+static void layout_csv(FILE *f, const hq_study_sizing *z, const hq_study_sizing_problem *P, const char *what, int found,
+                       int proven, const hq_sizing_layout *l)
 {
+  const char *region = z->naxes == 2 ? "wing" : "rudder";
   if (!found) {
+    fprintf(f, "%s,", region);
     hq_report_csv_quoted(f, P->label);
     fprintf(f, ",%s,0,0,,,,,,,,\n", what);
     return;
   }
   for (int k = 0; k < l->nsurf; k++) {
     const hq_sizing_surface *u = &l->surf[k];
+    fprintf(f, "%s,", region);
     hq_report_csv_quoted(f, P->label);
     fprintf(f, ",%s,1,%d,%.6g,%.6g,%d,%d,%.6g,%.6g,%.6g,%s\n", what, proven, l->area, l->margin, l->critical_case + 1,
-            k + 1, z->y[u->s0], z->y[u->s1 + 1], a->sizing.xhinge[u->hinge], u->axes == 3 ? "elevon" : u->axes == 1 ? "elevator" : "aileron");
+            k + 1, z->y[u->s0], z->y[u->s1 + 1], z->region->xhinge[u->hinge], function_name(z, u->axes));
   }
 }
 
 hq_status hq_report_write_sizing_csv(FILE *f, const hq_report *rep)
 {
-  const hq_study_sizing *z = rep->s->sizing;
-  fprintf(f, "cases,layout,found,proven,area_m2,margin,critical_case,surface,y_from_m,y_to_m,hinge_xc,function\n");
-  for (int p = 0; z->done && p < z->nproblems; p++) {
-    const hq_study_sizing_problem *P = &z->problem[p];
-    layout_csv(f, rep->a, z, P, "optimal", P->optimal_found, P->optimal_complete, &P->optimal);
-    layout_csv(f, rep->a, z, P, "sequential", P->sequential_found, 1, &P->sequential);
-  }
+  fprintf(f, "region,cases,layout,found,proven,area_m2,margin,critical_case,surface,from_m,to_m,hinge_xc,function\n");
+  for (const hq_study_sizing *z = rep->s->sizing; z; z = z->rudder)
+    for (int p = 0; z->done && p < z->nproblems; p++) {
+      const hq_study_sizing_problem *P = &z->problem[p];
+      layout_csv(f, z, P, "optimal", P->optimal_found, P->optimal_complete, &P->optimal);
+      layout_csv(f, z, P, "sequential", P->sequential_found, 1, &P->sequential);
+    }
   return ferror(f) ? HQ_EIO : HQ_OK;
 }
 
@@ -139,10 +165,10 @@ static void layout_json(hq_json *j, const hq_analysis *a, const hq_study *s, con
     for (int k = 0; k < l->nsurf; k++) {
       const hq_sizing_surface *u = &l->surf[k];
       hq_json_begin_object_inline(j);
-      hq_json_key(j, "y_from"); hq_json_quantity(j, z->y[u->s0], "m");
-      hq_json_key(j, "y_to"); hq_json_quantity(j, z->y[u->s1 + 1], "m");
-      hq_json_key(j, "hinge_xc"); hq_json_number(j, a->sizing.xhinge[u->hinge]);
-      hq_json_key(j, "function"); hq_json_string(j, u->axes == 3 ? "elevon" : u->axes == 1 ? "elevator" : "aileron");
+      hq_json_key(j, "from"); hq_json_quantity(j, z->y[u->s0], "m");
+      hq_json_key(j, "to"); hq_json_quantity(j, z->y[u->s1 + 1], "m");
+      hq_json_key(j, "hinge_xc"); hq_json_number(j, z->region->xhinge[u->hinge]);
+      hq_json_key(j, "function"); hq_json_string(j, function_name(z, u->axes));
       hq_json_end_object(j);
     }
     hq_json_end_array(j);
@@ -150,49 +176,62 @@ static void layout_json(hq_json *j, const hq_analysis *a, const hq_study *s, con
   hq_json_end_object(j);
 }
 
-hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep)
+static void region_json(hq_json *j, const hq_analysis *a, const hq_study *s, const hq_study_sizing *z)
 {
-  const hq_analysis *a = rep->a;
-  const hq_study *s = rep->s;
-  const hq_study_sizing *z = s->sizing;
-  hq_json j;
-  hq_json_init(&j, f);
-  hq_json_begin_object(&j);
-  hq_json_key(&j, "study"); hq_json_string(&j, a->name);
-  hq_json_key(&j, "done"); hq_json_bool(&j, z->done);
-  hq_json_key(&j, "message"); hq_json_string(&j, z->message);
-  hq_json_key(&j, "limit"); hq_json_quantity(&j, a->sizing.limit * DEG, "deg");
-  hq_json_key(&j, "aileron_travel"); hq_json_quantity(&j, a->sizing.aileron_travel * DEG, "deg");
-  hq_json_key(&j, "problems");
-  hq_json_begin_array(&j);
+  hq_json_begin_object(j);
+  hq_json_key(j, "region"); hq_json_string(j, z->naxes == 2 ? "wing" : "rudder");
+  hq_json_key(j, "surface"); hq_json_string(j, z->region->surface);
+  hq_json_key(j, "from"); hq_json_quantity(j, z->region->y0, "m");
+  hq_json_key(j, "to"); hq_json_quantity(j, z->region->y1, "m");
+  hq_json_key(j, "parts"); hq_json_int(j, z->region->nparts);
+  hq_json_key(j, "done"); hq_json_bool(j, z->done);
+  hq_json_key(j, "message"); hq_json_string(j, z->message);
+  hq_json_key(j, "problems");
+  hq_json_begin_array(j);
   for (int p = 0; z->done && p < z->nproblems; p++) {
     const hq_study_sizing_problem *P = &z->problem[p];
-    hq_json_begin_object(&j);
-    hq_json_key(&j, "cases"); hq_json_string(&j, P->label);
-    hq_json_key(&j, "ncases"); hq_json_int(&j, P->ncases);
-    hq_json_key(&j, "left_out"); hq_json_int(&j, P->nunsized);
-    hq_json_key(&j, "beyond_region"); hq_json_int(&j, P->nunmet);
-    hq_json_key(&j, "optimal"); layout_json(&j, a, s, z, P, P->optimal_found, P->optimal_complete, &P->optimal);
-    hq_json_key(&j, "sequential"); layout_json(&j, a, s, z, P, P->sequential_found, 1, &P->sequential);
-    hq_json_end_object(&j);
+    hq_json_begin_object(j);
+    hq_json_key(j, "cases"); hq_json_string(j, P->label);
+    hq_json_key(j, "ncases"); hq_json_int(j, P->ncases);
+    hq_json_key(j, "left_out"); hq_json_int(j, P->nunsized);
+    hq_json_key(j, "beyond_region"); hq_json_int(j, P->nunmet);
+    hq_json_key(j, "optimal"); layout_json(j, a, s, z, P, P->optimal_found, P->optimal_complete, &P->optimal);
+    hq_json_key(j, "sequential"); layout_json(j, a, s, z, P, P->sequential_found, 1, &P->sequential);
+    hq_json_end_object(j);
   }
-  hq_json_end_array(&j);
-  hq_json_key(&j, "cases");
-  hq_json_begin_array(&j);
+  hq_json_end_array(j);
+  hq_json_key(j, "cases");
+  hq_json_begin_array(j);
   for (int i = 0; z->done && i < z->ncases; i++) {
     const hq_study_sizing_case *k = &z->cases[i];
     char cn[400];
     case_name(a, s, k->search, cn, sizeof cn);
-    hq_json_begin_object_inline(&j);
-    hq_json_key(&j, "case"); hq_json_string(&j, cn);
-    hq_json_key(&j, "pitch_need"); hq_json_number(&j, k->need[0]);
-    hq_json_key(&j, "roll_need"); hq_json_number(&j, k->need[1]);
-    hq_json_key(&j, "within"); hq_json_quantity(&j, k->limit * DEG, "deg");
-    hq_json_key(&j, "alpha"); hq_json_quantity(&j, k->alpha * DEG, "deg");
-    hq_json_key(&j, "mach"); hq_json_number(&j, k->mach);
-    hq_json_key(&j, "calibration"); hq_json_number(&j, k->factor);
-    hq_json_end_object(&j);
+    hq_json_begin_object_inline(j);
+    hq_json_key(j, "case"); hq_json_string(j, cn);
+    hq_json_key(j, z->naxes == 2 ? "pitch_need" : "yaw_need"); hq_json_number(j, k->need[0]);
+    if (z->naxes == 2) { hq_json_key(j, "roll_need"); hq_json_number(j, k->need[1]); }
+    hq_json_key(j, "within"); hq_json_quantity(j, k->limit * DEG, "deg");
+    hq_json_key(j, "alpha"); hq_json_quantity(j, k->alpha * DEG, "deg");
+    hq_json_key(j, "mach"); hq_json_number(j, k->mach);
+    hq_json_key(j, "calibration"); hq_json_number(j, k->factor);
+    hq_json_end_object(j);
   }
+  hq_json_end_array(j);
+  hq_json_end_object(j);
+}
+
+hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep)
+{
+  const hq_analysis *a = rep->a;
+  hq_json j;
+  hq_json_init(&j, f);
+  hq_json_begin_object(&j);
+  hq_json_key(&j, "study"); hq_json_string(&j, a->name);
+  hq_json_key(&j, "limit"); hq_json_quantity(&j, a->sizing.limit * DEG, "deg");
+  hq_json_key(&j, "aileron_travel"); hq_json_quantity(&j, a->sizing.aileron_travel * DEG, "deg");
+  hq_json_key(&j, "regions");
+  hq_json_begin_array(&j);
+  for (const hq_study_sizing *z = rep->s->sizing; z; z = z->rudder) region_json(&j, a, rep->s, z);
   hq_json_end_array(&j);
   hq_json_end_object(&j);
   hq_json_finish(&j);

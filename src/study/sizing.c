@@ -9,20 +9,15 @@
 
 #include "hqkit/study/run.h"
 
-/* The region's span fractions on its surface: the arc through the sections in the y-z plane (as
- * the lattice measures them), at y0 and y1 (the sections' y increasing). */
-static int region_eta(const hq_avl_surface *S, double y, double *eta)
+/* A distance along the surface (its y-z arc from the first section, as the lattice measures the
+ * span) as a fraction of the whole. */
+static int region_eta(const hq_avl_surface *S, double along, double *eta)
 {
-  double total = 0, at = NAN;
-  for (int k = 1; k < S->nsection; k++) {
-    const double *a = S->sections[k - 1].xle, *b = S->sections[k].xle;
-    double len = hypot(b[1] - a[1], b[2] - a[2]);
-    if (isnan(at) && y <= b[1] + 1e-12 && y >= a[1] - 1e-12 && b[1] > a[1])
-      at = total + len * (y - a[1]) / (b[1] - a[1]);
-    total += len;
-  }
-  if (isnan(at) || !(total > 0)) return -1;
-  *eta = fmin(1.0, fmax(0.0, at / total));
+  double total = 0;
+  for (int k = 1; k < S->nsection; k++)
+    total += hypot(S->sections[k].xle[1] - S->sections[k - 1].xle[1], S->sections[k].xle[2] - S->sections[k - 1].xle[2]);
+  if (!(total > 0)) return -1;
+  *eta = fmin(1.0, fmax(0.0, along / total));
   return 0;
 }
 
@@ -55,17 +50,20 @@ static double need_of(const hq_study_search *q, int axis)
   return fabs(q->result.derivative[axis] * q->result.deflection);
 }
 
-/* Build the cases: pitch and roll searches met; a roll case takes the trim's pitch need. */
+/* Build the cases: the wing's pitch and roll searches met, a roll case with the trim's pitch need;
+ * the rudder's yaw searches. */
 static hq_status collect_cases(const hq_analysis *a, const hq_study *s, hq_study_sizing *z, hq_diag *d)
 {
   const hq_analysis_sizing *cfg = &a->sizing;
+  int wing = z->naxes == 2;
   z->cases = calloc((size_t)s->nsearches + 1, sizeof *z->cases);
   if (!z->cases) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
   for (int i = 0; i < s->nsearches; i++) {
     const hq_study_search *q = &s->searches[i];
     const hq_study_cell *c = &s->cells[q->cell];
     const char *ctl = a->manoeuvres[c->manoeuvre].control[q->control];
-    int axis = strcmp(ctl, cfg->pitch) == 0 ? 0 : strcmp(ctl, cfg->roll) == 0 ? 1 : -1;
+    int axis = !wing ? (strcmp(ctl, cfg->yaw) == 0 ? 0 : -1)
+               : strcmp(ctl, cfg->pitch) == 0 ? 0 : strcmp(ctl, cfg->roll) == 0 ? 1 : -1;
     if (axis < 0 || !q->done || !c->flown) continue;
     int ds = s->points[c->point].dataset;
     if (q->result.verdict == HQ_AUTHORITY_NOT_MET) {
@@ -79,11 +77,11 @@ static hq_status collect_cases(const hq_analysis *a, const hq_study *s, hq_study
     hq_study_sizing_case *k = &z->cases[z->ncases++];
     k->search = i, k->point = c->point, k->dataset = ds, k->axis = axis;
     k->alpha = c->alpha, k->mach = c->mach, k->trim_search = -1;
-    k->need[axis] = need_of(q, axis == 0 ? 1 : 0);   /* pitch from Cm, roll from Cl */
+    k->need[axis] = need_of(q, !wing ? 2 : axis == 0 ? 1 : 0);   /* pitch from Cm, roll from Cl, yaw from Cn */
     double used = fabs(q->result.deflection);
     k->limit = q->result.verdict == HQ_AUTHORITY_FOUND && used > 0 ? fmin(cfg->limit, used) : cfg->limit;
-    k->factor = calibration(a->model, cfg->calibration[dataset_slot(a, ds)], c->alpha, c->mach);
-    if (axis == 1) /* the trim the elevon holds while it rolls */
+    k->factor = calibration(a->model, z->region->calibration[dataset_slot(a, ds)], c->alpha, c->mach);
+    if (wing && axis == 1) /* the trim the elevon holds while it rolls */
       for (int j = 0; j < s->nsearches; j++) {
         const hq_study_search *t = &s->searches[j];
         const hq_study_cell *tc = &s->cells[t->cell];
@@ -99,14 +97,30 @@ static hq_status collect_cases(const hq_analysis *a, const hq_study *s, hq_study
   return HQ_OK;
 }
 
-hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing **out, hq_diag *d)
+/* The method's rudder: the whole span of the region, the hinge of least area that meets every case. */
+static void rudder_sequential(const hq_sizing_problem *p, hq_sizing_layout *l, int *found)
 {
-  *out = NULL;
+  *found = 0;
+  memset(l, 0, sizeof *l);
+  l->critical_case = -1;
+  double best = INFINITY;
+  for (int h = 0; h < p->nhinge; h++) {
+    hq_sizing_layout t = {1, {{0, p->nstrip - 1, h, 1}}, 0, 0, -1};
+    int all = 1;
+    for (int c = 0; c < p->ncase && all; c++) all = hq_sizing_case_met(p, &t, c, 1.0);
+    double area = hq_sizing_surface_area(p, &t.surf[0]);
+    if (all && area < best) best = area, *l = t, *found = 1;
+  }
+  if (*found) hq_sizing_evaluate(p, l);
+}
+
+/* Size one region (the wing's pitch and roll, naxes 2, or the rudder's yaw, naxes 1). */
+static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_analysis_sizing_region *rcfg, int naxes,
+                             hq_study_sizing *z, hq_diag *d)
+{
   const hq_analysis_sizing *cfg = &a->sizing;
-  if (!cfg->enabled) return HQ_OK;
-  hq_study_sizing *z = calloc(1, sizeof *z);
-  if (!z) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
-  *out = z;
+  z->naxes = naxes;
+  z->region = rcfg;
   z->nproblems = a->ndatasets + (a->ndatasets > 1);
   for (int p = 0; p < z->nproblems; p++) {
     hq_study_sizing_problem *P = &z->problem[p];
@@ -116,7 +130,10 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
   hq_status st = collect_cases(a, s, z, d);
   if (st) return st;
   if (!z->ncases) {
-    snprintf(z->message, sizeof z->message, "no search of '%s' or '%s' was met: nothing to size", cfg->pitch, cfg->roll);
+    if (naxes == 2)
+      snprintf(z->message, sizeof z->message, "no search of '%s' or '%s' was met: nothing to size", cfg->pitch, cfg->roll);
+    else
+      snprintf(z->message, sizeof z->message, "no search of '%s' was met: nothing to size", cfg->yaw);
     return HQ_OK;
   }
   /* the region and its candidates at every case */
@@ -124,21 +141,23 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
   if ((st = hq_avl_read(a->geometry_path, &g, d))) return st;
   int surface = -1;
   for (int i = 0; i < g->nsurface; i++)
-    if (strcmp(g->surfaces[i].name, cfg->surface) == 0) surface = i;
+    if (strcmp(g->surfaces[i].name, rcfg->surface) == 0) surface = i;
   double eta0, eta1;
-  if (surface < 0 || region_eta(&g->surfaces[surface], cfg->y0, &eta0) || region_eta(&g->surfaces[surface], cfg->y1, &eta1)) {
+  if (surface < 0 || region_eta(&g->surfaces[surface], rcfg->y0, &eta0) || region_eta(&g->surfaces[surface], rcfg->y1, &eta1)) {
     hq_avl_free(g);
     return hq_diag_set(d, HQ_EINPUT, a->path, cfg->line, cfg->column, "sizing: the region is not on the geometry's "
-                       "surface '%s'", cfg->surface);
+                       "surface '%s'", rcfg->surface);
   }
-  for (int k = 0; k <= cfg->nparts; k++) z->y[k] = cfg->y0 + (cfg->y1 - cfg->y0) * k / cfg->nparts;
-  hq_vlm_region rg = {surface, eta0, eta1, cfg->nparts, cfg->nhinges, cfg->xhinge, 1.0};
-  size_t ncol = (size_t)cfg->nparts * cfg->nhinges;
+  for (int k = 0; k <= rcfg->nparts; k++) z->y[k] = rcfg->y0 + (rcfg->y1 - rcfg->y0) * k / rcfg->nparts;
+  /* the wing's pairs are moved alike and opposite by the candidates' own rule; the rudders both
+   * the same way, which on a mirrored fin pair is the image moved opposite (AVL's SgnDup -1) */
+  hq_vlm_region rg = {surface, eta0, eta1, rcfg->nparts, rcfg->nhinges, rcfg->xhinge, naxes == 1 ? -1.0 : 1.0};
+  size_t ncol = (size_t)rcfg->nparts * rcfg->nhinges, na = (size_t)naxes;
   hq_sizing_condition *cond = malloc((size_t)z->ncases * sizeof *cond);
   z->area = malloc(ncol * sizeof *z->area);
-  z->power = malloc((size_t)z->ncases * ncol * 2 * sizeof *z->power);
+  z->power = malloc((size_t)z->ncases * ncol * na * sizeof *z->power);
   double *need = malloc((size_t)z->ncases * 2 * sizeof *need), *limit = malloc((size_t)z->ncases * sizeof *limit);
-  double *power = malloc((size_t)z->ncases * ncol * 2 * sizeof *power);
+  double *power = malloc((size_t)z->ncases * ncol * na * sizeof *power);
   for (int p = 0; p < z->nproblems; p++) z->problem[p].cases = malloc((size_t)z->ncases * sizeof(int));
   int ok = cond && z->area && z->power && need && limit && power;
   for (int p = 0; p < z->nproblems; p++) ok = ok && z->problem[p].cases;
@@ -154,9 +173,9 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
       }
     for (int i = 0; i < z->ncases; i++)
       cond[i] = (hq_sizing_condition){z->cases[order[i]].alpha, z->cases[order[i]].mach, z->cases[order[i]].factor};
-    st = hq_sizing_candidates_from_lattice(g, NULL, &rg, 2, z->ncases, cond, z->area, power, d);
+    st = hq_sizing_candidates_from_lattice(g, NULL, &rg, naxes, z->ncases, cond, z->area, power, d);
     for (int i = 0; !st && i < z->ncases; i++)
-      memcpy(&z->power[(size_t)order[i] * ncol * 2], &power[(size_t)i * ncol * 2], ncol * 2 * sizeof *power);
+      memcpy(&z->power[(size_t)order[i] * ncol * na], &power[(size_t)i * ncol * na], ncol * na * sizeof *power);
   }
   free(order);
   hq_avl_free(g);
@@ -168,20 +187,20 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
     if (!P->ncases) continue;
     for (int j = 0; j < P->ncases; j++) {
       const hq_study_sizing_case *k = &z->cases[P->cases[j]];
-      need[2 * j] = k->need[0], need[2 * j + 1] = k->need[1];
+      for (int x = 0; x < naxes; x++) need[naxes * j + x] = k->need[x];
       limit[j] = k->limit;
-      memcpy(&power[(size_t)j * ncol * 2], &z->power[(size_t)P->cases[j] * ncol * 2], ncol * 2 * sizeof *power);
+      memcpy(&power[(size_t)j * ncol * na], &z->power[(size_t)P->cases[j] * ncol * na], ncol * na * sizeof *power);
     }
-    hq_sizing_problem prob = {cfg->nparts, cfg->nhinges, P->ncases, 2, z->area, power, need, limit};
+    hq_sizing_problem prob = {rcfg->nparts, rcfg->nhinges, P->ncases, naxes, z->area, power, need, limit};
     /* a case beyond the whole region (every part at its best hinge) is named and set aside: the
      * layouts are those of the rest */
     for (int axis = -1, c; (c = hq_sizing_unmet(&prob, &axis)) >= 0;) {
       if (!P->nunmet++) P->unmet_case = P->cases[c], P->unmet_axis = axis;
       for (int j = c + 1; j < P->ncases; j++) {
         P->cases[j - 1] = P->cases[j];
-        need[2 * (j - 1)] = need[2 * j], need[2 * (j - 1) + 1] = need[2 * j + 1];
+        for (int x = 0; x < naxes; x++) need[naxes * (j - 1) + x] = need[naxes * j + x];
         limit[j - 1] = limit[j];
-        memmove(&power[(size_t)(j - 1) * ncol * 2], &power[(size_t)j * ncol * 2], ncol * 2 * sizeof *power);
+        memmove(&power[(size_t)(j - 1) * ncol * na], &power[(size_t)j * ncol * na], ncol * na * sizeof *power);
       }
       prob.ncase = --P->ncases;
       if (!P->ncases) break;
@@ -194,16 +213,31 @@ hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing
     hq_sizing_stats stats;
     if ((st = hq_sizing_optimal(&prob, &o, &P->optimal, &stats, d))) break;
     P->optimal_found = stats.found, P->optimal_complete = stats.complete, P->nodes = stats.nodes;
-    if ((st = hq_sizing_sequential(&prob, cfg->aileron_travel, &P->sequential, &P->sequential_found, d))) break;
+    if (naxes == 1) rudder_sequential(&prob, &P->sequential, &P->sequential_found);
+    else if ((st = hq_sizing_sequential(&prob, cfg->aileron_travel, &P->sequential, &P->sequential_found, d))) break;
   }
   free(cond), free(need), free(limit), free(power);
   if (!st) z->done = 1;
   return st;
 }
 
+hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing **out, hq_diag *d)
+{
+  *out = NULL;
+  if (!a->sizing.enabled) return HQ_OK;
+  hq_study_sizing *z = calloc(1, sizeof *z);
+  if (!z) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  *out = z;
+  hq_status st = size_region(a, s, &a->sizing.wing, 2, z, d);
+  if (st || !a->sizing.rudder.enabled) return st;
+  if (!(z->rudder = calloc(1, sizeof *z->rudder))) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+  return size_region(a, s, &a->sizing.rudder, 1, z->rudder, d);
+}
+
 void hq_study_sizing_free(hq_study_sizing *z)
 {
   if (!z) return;
+  hq_study_sizing_free(z->rudder);
   free(z->cases);
   free(z->area);
   free(z->power);

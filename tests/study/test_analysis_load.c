@@ -94,6 +94,7 @@ int main(void)
   bad("sizing_limit.yaml", HQ_EINPUT, 14, 10, "deflection limit");
   bad("sizing_search.yaml", HQ_EINPUT, 14, 9, "searches the authority of 'rudder'");
   bad("sizing_calibration.yaml", HQ_EINPUT, 14, 22, "no table 'no_such_table'");
+  bad("sizing_rudder_span.yaml", HQ_EINPUT, 15, 20, "is not within the surface 'Winglet'");
   bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
   bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
   bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");

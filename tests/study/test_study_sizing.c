@@ -7,8 +7,10 @@
  * Every layout found meets every case by a route written here: each surface as one region of the
  * lattice over its own span (not the sum of the study's parts) at the case's alpha and Mach, times
  * the dataset's calibration, the shared travel split over the linear programme's vertices; and
- * the optimal layout is never larger than the sequential one. A region too small for some cases
- * names them and sets them aside. */
+ * the optimal layout is never larger than the sequential one. The winglet's rudder region, from
+ * the one-engine-out case's rudder searches, likewise, its whole-span power at x/c 0.5 the
+ * lattice's own rudder derivative. A region too small for some cases names them and sets them
+ * aside. */
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <string.h>
@@ -71,17 +73,23 @@ int main(void)
   hq_analysis *a = hq_analysis_load("tests/study/data/sizing_small.yaml", &d);
   CHECK(a != NULL);
   if (!a) { fprintf(stderr, "%s:%d:%d %s\n", d.file, d.line, d.column, d.message); CHECK_DONE(); }
-  CHECK(a->sizing.enabled && a->sizing.nparts == 8 && a->sizing.nhinges == 4 && a->sizing.calibration[1] >= 0);
+  CHECK(a->sizing.enabled && a->sizing.wing.nparts == 8 && a->sizing.wing.nhinges == 4 && a->sizing.wing.calibration[1] >= 0 &&
+        a->sizing.rudder.enabled && a->sizing.rudder.calibration[1] >= 0);
   hq_study s;
   CHECK(hq_study_run(a, 1, &s, &d) == HQ_OK);
   const hq_study_sizing *z = s.sizing;
   CHECK(z && z->done && z->nproblems == 3);
   if (!z || !z->done) { hq_study_free(&s); hq_analysis_free(a); CHECK_DONE(); }
   /* the cases: every search of the two controls either a case or counted out */
-  int counted = 0;
-  for (int i = 0; i < s.nsearches; i++) counted += s.searches[i].result.verdict != HQ_AUTHORITY_NOT_MET;
+  int counted = 0, yaw = 0;
+  for (int i = 0; i < s.nsearches; i++) {
+    const char *ctl = a->manoeuvres[s.cells[s.searches[i].cell].manoeuvre].control[s.searches[i].control];
+    int rudder = strcmp(ctl, "rudder") == 0;
+    counted += !rudder && s.searches[i].result.verdict != HQ_AUTHORITY_NOT_MET;
+    yaw += rudder;
+  }
   CHECK(z->ncases == counted && z->problem[2].ncases == z->ncases);
-  CHECK(z->problem[2].nunsized == s.nsearches - counted);
+  CHECK(z->problem[2].nunsized == s.nsearches - yaw - counted);
   for (int i = 0; i < z->ncases; i++) {
     const hq_study_sizing_case *k = &z->cases[i];
     const hq_authority_result *r = &s.searches[k->search].result;
@@ -106,7 +114,7 @@ int main(void)
         double pw[HQ_SIZING_MAX_SURFACES][2];
         unsigned axes[HQ_SIZING_MAX_SURFACES];
         for (int u = 0; u < l->nsurf; u++) {
-          surface_power(g, z->y[l->surf[u].s0], z->y[l->surf[u].s1 + 1], a->sizing.xhinge[l->surf[u].hinge], k->alpha,
+          surface_power(g, z->y[l->surf[u].s0], z->y[l->surf[u].s1 + 1], a->sizing.wing.xhinge[l->surf[u].hinge], k->alpha,
                         k->mach, pw[u]);
           pw[u][0] *= k->factor, pw[u][1] *= k->factor;
           axes[u] = l->surf[u].axes;
@@ -115,11 +123,48 @@ int main(void)
       }
     }
   }
+  /* the rudder: yaw cases from the rudder's searches; each layout meets them by the test's route
+   * (the surface as one lattice region over its span, both rudders the same way: the image moved
+   * opposite in the mirror sense); that pair's yawing moment is twice the right rudder's alone
+   * (superposition and the lattice's symmetry, two routes, 1e-12) */
+  const hq_study_sizing *zr = z->rudder;
+  CHECK(zr && zr->done && zr->naxes == 1 && zr->ncases > 0);
+  for (int p = 0; g && zr && zr->done && p < zr->nproblems; p++) {
+    const hq_study_sizing_problem *P = &zr->problem[p];
+    CHECK(P->optimal_found && P->sequential_found && P->optimal.area <= P->sequential.area * (1 + 1e-12));
+    printf("rudder, %s: optimal %.4f m^2 (x/c %.2f), sequential %.4f m^2\n", P->label, P->optimal.area,
+           a->sizing.rudder.xhinge[P->optimal.surf[0].hinge], P->sequential.area);
+    for (int j = 0; j < P->ncases; j++) {
+      const hq_study_sizing_case *k = &zr->cases[P->cases[j]];
+      const hq_sizing_surface *u = &P->optimal.surf[0];
+      double xh = a->sizing.rudder.xhinge[u->hinge], col[HQ_VLM_NCOEF];
+      hq_vlm_options vo;
+      hq_vlm_options_default(&vo);
+      vo.mach = k->mach;
+      hq_vlm *v = NULL;
+      if (hq_vlm_alloc(g, &vo, &v, &d)) { CHECK(0); continue; }
+      hq_vlm_cond c;
+      hq_vlm_cond_init(v, &c, k->alpha);
+      double along = 6.5192024052026;   /* the winglet's arc, (0.5, 6.5) m */
+      hq_vlm_region r = {1, zr->y[u->s0] / along, zr->y[u->s1 + 1] / along, 1, 1, &xh, -1.0};
+      CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
+      CHECK(fabs(col[HQ_VLM_CYAW_B]) * k->factor * k->limit >= k->need[0] * (1 - 1e-9));
+      if (p == 0 && j == 0) {
+        double pair = col[HQ_VLM_CYAW_B], one[HQ_VLM_NCOEF];
+        hq_vlm_region right = r;
+        right.sgndup = 0;
+        CHECK(hq_vlm_region_derivs(v, &c, &right, one, NULL, &d) == HQ_OK);
+        printf("rudder pair Cn %.8f per rad, the right one alone %.8f\n", pair, one[HQ_VLM_CYAW_B]);
+        CHECK_REL(pair, 2 * one[HQ_VLM_CYAW_B], 1e-12, 0);
+      }
+      hq_vlm_free(v);
+    }
+  }
   hq_avl_free(g);
   hq_study_free(&s);
   /* a region too small for some case (the tip's last 1.5 m at x/c 0.95): those cases are named and
    * set aside, never hidden, and the count adds up */
-  a->sizing.y0 = 30.5, a->sizing.nparts = 1, a->sizing.nhinges = 1;
+  a->sizing.wing.y0 = 30.5, a->sizing.wing.nparts = 1, a->sizing.wing.nhinges = 1;
   CHECK(hq_study_run(a, 1, &s, &d) == HQ_OK);
   z = s.sizing;
   CHECK(z && z->done);

@@ -86,18 +86,25 @@ typedef struct {
 #define HQ_ANALYSIS_MAX_HINGES 8
 typedef struct {
   int enabled;
-  int line, column;               /* where `sizing:` was written */
   char surface[HQ_NAME_MAX];      /* the geometry's SURFACE */
-  double y0, y1;                  /* m, the region's span (the surface's y) */
+  double y0, y1;                  /* m along the surface from its first section (its y-z arc; the y of a
+                                     flat wing from its root) */
   int nparts, nhinges;
   double xhinge[HQ_ANALYSIS_MAX_HINGES];
+  int calibration[HQ_ANALYSIS_MAX_LIST];        /* per study dataset: the model table of the region's
+                                                   effectiveness factor k(alpha, mach), -1: none (1) */
+} hq_analysis_sizing_region;
+
+typedef struct {
+  int enabled;
+  int line, column;               /* where `sizing:` was written */
+  hq_analysis_sizing_region wing; /* `region:`, pitch and roll */
+  hq_analysis_sizing_region rudder; /* `rudder: {region:}`, yaw; enabled 0 when absent */
   double limit;                   /* rad: every case's deflection limit */
   double aileron_travel;          /* rad: the method's aileron design travel (sequential procedure) */
   int max_surfaces;
   long max_nodes;
-  char pitch[HQ_NAME_MAX], roll[HQ_NAME_MAX];   /* the controls whose searches give the needs */
-  int calibration[HQ_ANALYSIS_MAX_LIST];        /* per study dataset: the model table of the region's
-                                                   effectiveness factor k(alpha, mach), -1: none (1) */
+  char pitch[HQ_NAME_MAX], roll[HQ_NAME_MAX], yaw[HQ_NAME_MAX];   /* the controls whose searches give the needs */
 } hq_analysis_sizing;
 
 typedef struct {

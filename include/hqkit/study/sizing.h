@@ -11,7 +11,10 @@
  * in the trim-margin manoeuvre, when there is one: the elevon trims while it rolls, and its travel
  * must hold both. A search "not met at any factor" cannot be sized: it is named in the result, and
  * the layouts are sized without it. The region's powers are the lattice's about the geometry's
- * reference point, times the dataset's calibration table at the case. */
+ * reference point, times the dataset's calibration table at the case. The winglet's rudder region
+ * (`rudder:`) is sized the same way for yaw, from the searches of the yaw control, with the
+ * method's rule as the sequential layout: the whole span, the hinge of least area that meets every
+ * case (spec/method.md section 8: "span fixed, hinge line varied"). */
 #ifndef HQKIT_STUDY_SIZING_H
 #define HQKIT_STUDY_SIZING_H
 
@@ -26,9 +29,9 @@ typedef struct {
   int search;                  /* the study's search it comes from */
   int point;                   /* the cell's point */
   int dataset;                 /* model index */
-  int axis;                    /* 0 pitch, 1 roll */
+  int axis;                    /* the wing: 0 pitch, 1 roll; the rudder: 0 yaw */
   double alpha, mach, factor;  /* the cell's trim, the calibration there */
-  double need[2];              /* pitch, roll: moment coefficients */
+  double need[2];              /* pitch, roll (the rudder: yaw, 0): moment coefficients */
   double limit;                /* rad: the travel the search's control used at the factor found (the
                                   manoeuvre's own: 20 deg for the trim margin, the stop for the others),
                                   within the study's limit */
@@ -52,12 +55,15 @@ typedef struct {
 typedef struct hq_study_sizing {
   int done;
   char message[300];           /* not done: why */
-  double y[65];                /* the parts' edges, m (nparts + 1) */
+  int naxes;                   /* 2: the wing (pitch, roll); 1: the rudder (yaw) */
+  const hq_analysis_sizing_region *region;
+  double y[65];                /* the parts' edges, m along the surface (nparts + 1) */
   int ncases;
   hq_study_sizing_case *cases;
   int nproblems;               /* one per dataset, then both together (when the study has two or more) */
   hq_study_sizing_problem problem[HQ_ANALYSIS_MAX_LIST + 1];
   double *area, *power;        /* the region's candidates at every case (hq_sizing_problem layout) */
+  struct hq_study_sizing *rudder;  /* the winglet's region (`rudder:`), NULL without */
 } hq_study_sizing;
 
 struct hq_study;
