@@ -27,7 +27,7 @@ static int run(const hq_avl *g, int nstrip, int nhinge, int split, int repeats)
     {12 * M_PI / 180, 0.2, 1.0}, {8 * M_PI / 180, 0.3, 1.0}, {4 * M_PI / 180, 0.6, 1.0}, {2.5 * M_PI / 180, 0.85, 1.0}};
   double xh[8];
   for (int h = 0; h < nhinge; h++) xh[h] = 0.95 - 0.3 * h / (nhinge > 1 ? nhinge - 1 : 1);
-  const double tip = 32.0, b = 65.0;
+  const double tip = hq_avl_surface_span(&g->surfaces[0]), b = g->bref; /* the wing from its root at y 0 */
   double y0 = tip - 8 * 0.028 * b;
   hq_vlm_region rg = {0, y0 / tip, 1.0, nstrip, nhinge, xh, 1.0};
   size_t n = (size_t)nstrip * nhinge;

@@ -61,16 +61,13 @@ static hq_status check_geometry(const hq_yread *r, const hq_analysis *a, const h
   if (hq_avl_read(a->geometry_path, &g, &gd))
     return hq_ynode_error(r->doc, n, r->d, "sizing: the geometry '%s' cannot be read: %s", a->geometry_path, gd.message);
   hq_status st = HQ_OK;
-  const hq_avl_surface *S = NULL;
-  for (int i = 0; i < g->nsurface; i++)
-    if (strcmp(g->surfaces[i].name, z->surface) == 0) S = &g->surfaces[i];
+  int si = hq_avl_surface_index(g, z->surface);
+  const hq_avl_surface *S = si >= 0 ? &g->surfaces[si] : NULL;
   if (!S) {
     st = hq_ynode_error(r->doc, hq_ynode_get(rg, "surface"), r->d, "sizing: region: the geometry has no surface '%s'",
                         z->surface);
   } else {
-    double total = 0;
-    for (int k = 1; k < S->nsection; k++)
-      total += hypot(S->sections[k].xle[1] - S->sections[k - 1].xle[1], S->sections[k].xle[2] - S->sections[k - 1].xle[2]);
+    double total = hq_avl_surface_span(S);
     if (z->y0 < -1e-9 || z->y1 > total + 1e-9)
       st = hq_ynode_error(r->doc, rg, r->d, "sizing: region: %g to %g m is not within the surface '%s' (0 to %g m "
                           "along it)", z->y0, z->y1, z->surface, total);

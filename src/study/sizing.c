@@ -13,9 +13,7 @@
  * span) as a fraction of the whole. */
 static int region_eta(const hq_avl_surface *S, double along, double *eta)
 {
-  double total = 0;
-  for (int k = 1; k < S->nsection; k++)
-    total += hypot(S->sections[k].xle[1] - S->sections[k - 1].xle[1], S->sections[k].xle[2] - S->sections[k - 1].xle[2]);
+  double total = hq_avl_surface_span(S);
   if (!(total > 0)) return -1;
   *eta = fmin(1.0, fmax(0.0, along / total));
   return 0;
@@ -139,9 +137,7 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
   /* the region and its candidates at every case */
   hq_avl *g = NULL;
   if ((st = hq_avl_read(a->geometry_path, &g, d))) return st;
-  int surface = -1;
-  for (int i = 0; i < g->nsurface; i++)
-    if (strcmp(g->surfaces[i].name, rcfg->surface) == 0) surface = i;
+  int surface = hq_avl_surface_index(g, rcfg->surface);
   double eta0, eta1;
   if (surface < 0 || region_eta(&g->surfaces[surface], rcfg->y0, &eta0) || region_eta(&g->surfaces[surface], rcfg->y1, &eta1)) {
     hq_avl_free(g);

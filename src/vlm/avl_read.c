@@ -845,6 +845,21 @@ void hq_avl_free(hq_avl *g)
   free(g);
 }
 
+double hq_avl_surface_span(const hq_avl_surface *s)
+{
+  double total = 0;
+  for (int k = 1; k < s->nsection; k++)
+    total += hypot(s->sections[k].xle[1] - s->sections[k - 1].xle[1], s->sections[k].xle[2] - s->sections[k - 1].xle[2]);
+  return total;
+}
+
+int hq_avl_surface_index(const hq_avl *g, const char *name)
+{
+  for (int i = 0; name && i < g->nsurface; i++)
+    if (strcmp(g->surfaces[i].name, name) == 0) return i;
+  return -1;
+}
+
 int hq_avl_control_index(const hq_avl *g, const char *name)
 {
   for (int i = 0; i < g->ncontrol; i++)

@@ -223,7 +223,7 @@ static void test_flying_v(void)
   hq_avl *g = NULL;
   hq_diag d;
   if (hq_avl_read("models/flying-v/flying-v.avl", &g, &d)) { fprintf(stderr, "%s\n", d.message); CHECK(0); return; }
-  const double tip = 32.0, b = 65.0;
+  const double tip = hq_avl_surface_span(&g->surfaces[0]), b = g->bref; /* the wing from its root at y 0 */
   /* two routes: the model's elevon as one part */
   double x75 = 0.75;
   hq_vlm_region el = {0, 21.5 / tip, 30.5 / tip, 1, 1, &x75, 1.0};

@@ -23,6 +23,7 @@
 /* pitch and roll power of one surface (y0..y1, hinge xh) at a case, from one lattice region */
 static void surface_power(const hq_avl *g, double y0, double y1, double xh, double alpha, double mach, double pw[2])
 {
+  double span = hq_avl_surface_span(&g->surfaces[0]);
   hq_vlm_options vo;
   hq_vlm_options_default(&vo);
   vo.mach = mach;
@@ -34,7 +35,7 @@ static void surface_power(const hq_avl *g, double y0, double y1, double xh, doub
   hq_vlm_cond_init(v, &c, alpha);
   double col[HQ_VLM_NCOEF];
   for (int a = 0; a < 2; a++) {
-    hq_vlm_region r = {0, y0 / 32.0, y1 / 32.0, 1, 1, &xh, a == 0 ? 1.0 : -1.0};  /* the wing's arc is y / 32 m */
+    hq_vlm_region r = {0, y0 / span, y1 / span, 1, 1, &xh, a == 0 ? 1.0 : -1.0};
     CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
     pw[a] = fabs(col[a == 0 ? HQ_VLM_CM : HQ_VLM_CROLL_B]);
   }
@@ -145,7 +146,7 @@ int main(void)
       if (hq_vlm_alloc(g, &vo, &v, &d)) { CHECK(0); continue; }
       hq_vlm_cond c;
       hq_vlm_cond_init(v, &c, k->alpha);
-      double along = 6.5192024052026;   /* the winglet's arc, (0.5, 6.5) m */
+      double along = hq_avl_surface_span(&g->surfaces[1]);
       hq_vlm_region r = {1, zr->y[u->s0] / along, zr->y[u->s1 + 1] / along, 1, 1, &xh, -1.0};
       CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
       CHECK(fabs(col[HQ_VLM_CYAW_B]) * k->factor * k->limit >= k->need[0] * (1 - 1e-9));

@@ -112,6 +112,11 @@ void hq_avl_free(hq_avl *g);
 
 /* Index of a control variable by name (case-insensitive), -1 if absent. */
 int hq_avl_control_index(const hq_avl *g, const char *name);
+/* A surface's span as the lattice measures it: the length of the y-z arc through its sections'
+ * leading edges (a span fraction of the lattice is a fraction of it). */
+double hq_avl_surface_span(const hq_avl_surface *s);
+/* Index of the surface named name, or -1. */
+int hq_avl_surface_index(const hq_avl *g, const char *name);
 /* Index of a variable a deflection vector is indexed by: a control (as hq_avl_control_index),
  * else ncontrol + k for design variable k (exact name); -1 if neither. */
 int hq_avl_variable_index(const hq_avl *g, const char *name);
