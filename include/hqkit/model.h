@@ -170,6 +170,34 @@ typedef struct {
   double apparent_mass_about[3];
 } hq_model;
 
+/* A model with other control surfaces: the base's effectors named in remove go, with every
+ * build-up term that uses one of them (in any dataset), and the new surfaces join the kept
+ * effectors (after them, in the order given), each with one term per coefficient: a table of
+ * its derivative per rad against alpha (rad; extrapolated linearly) and Mach (held outside the
+ * grid) times its deflection, in the model's axes about its reference point, as the vortex
+ * lattice's tables are. In dataset i the new terms are scaled by the table scale[i] (a
+ * calibration such as a RANS effectiveness factor; NULL or "" none). Everything else (masses,
+ * engines, inputs, configuration, the other terms) is the base's; the base is not changed and
+ * need not outlive the result (hq_model_free it). Errors: HQ_EUSAGE naming the bad entry (an
+ * unknown effector or scale table, a surface name already taken, stops not finite, a bad grid),
+ * HQ_ENOMEM. */
+typedef struct {
+  hq_effector effector;           /* name, stops, rate, actuator, mixing (the base's input indices) */
+  const double *deriv[HQ_NCOEFF]; /* d(coefficient)/d(deflection), per rad: [ia * nmach + im]; NULL: 0 */
+} hq_model_surface;
+
+typedef struct {
+  int nremove;
+  const char *const *remove;
+  int nsurface;
+  const hq_model_surface *surface;
+  int nalpha, nmach;
+  const double *alpha, *mach;     /* the tables' breakpoints, increasing (alpha in rad) */
+  const char *const *scale;       /* per dataset of the base, or NULL */
+} hq_model_surfaces;
+
+hq_model *hq_model_with_surfaces(const hq_model *base, const hq_model_surfaces *s, hq_diag *d);
+
 /* Load and validate a model file (YAML). Tables in CSV files are looked up relative to the
  * model file's folder. Errors: HQ_EINPUT with file:line:column, HQ_EIO for unreadable files. */
 hq_model *hq_model_load(const char *path, hq_diag *d);

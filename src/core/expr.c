@@ -328,6 +328,16 @@ static void classify(hq_expr *e)
   }
 }
 
+int hq_expr_remap(hq_expr *e, const int *map, int nvars)
+{
+  for (int i = 0; i < e->ncode; i++)
+    if (e->op[i] == OP_LOAD && (e->arg[i] < 0 || e->arg[i] >= nvars || map[e->arg[i]] < 0)) return -1;
+  for (int i = 0; i < e->ncode; i++)
+    if (e->op[i] == OP_LOAD) e->arg[i] = map[e->arg[i]];
+  classify(e);
+  return 0;
+}
+
 hq_status hq_expr_compile(hq_expr *e, const char *text, hq_expr_lookup lookup, void *ctx,
                           int *err_offset, char *err, size_t errlen)
 {

@@ -33,6 +33,10 @@ hq_status hq_load_engines(hq_load *L, hq_ynode *seq);
 hq_status hq_link_engine_tables(hq_load *L, hq_ynode *seq);
 hq_status hq_load_apparent_mass(hq_load *L, hq_ynode *n);
 
+/* The evaluation program of a dataset whose terms are complete (into the block of ds->terms,
+ * which it reallocates); the loader's and hq_model_with_surfaces'. */
+hq_status hq_model_compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d);
+
 /* Variable-name resolution for expressions (ctx = hq_model*). */
 int hq_model_var_lookup(const char *name, int len, void *ctx);
 

@@ -285,7 +285,7 @@ static int compile_factor(const hq_model *m, hq_aero_program *p, const hq_factor
 /* Lookups are numbered in the order the terms first use them, so evaluating them in order
  * reports range flags and errors as evaluating the terms one by one would. The program goes
  * into the block of ds->terms (shrunk to its terms), so hq_model_free frees it with them. */
-static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
+hq_status hq_model_compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
 {
 #define ROUND64(x) (((x) + 63) / 64 * 64)
   size_t nt = (size_t)(ds->nterms > 0 ? ds->nterms : 1);
@@ -390,7 +390,7 @@ hq_status hq_load_aero(hq_load *L, hq_ynode *aero)
   static const char *const keys[] = {"axes", "rotation_centre", "reference_point", "reference_point_mac", "coefficients",
                                      "datasets", NULL};
   s = hq_ynode_check_keys(L->r.doc, aero, "aerodynamics", keys, L->r.d);
-  for (int i = 0; !s && i < m->ndatasets; i++) s = compile_dataset(m, &m->datasets[i], L->r.d);
+  for (int i = 0; !s && i < m->ndatasets; i++) s = hq_model_compile_dataset(m, &m->datasets[i], L->r.d);
 done:
   free(base.terms);
   return s;

@@ -13,3 +13,5 @@ hq_test(test_apparent_mass SOURCES test_apparent_mass.c LIBS hq_dynamics)
 target_link_options(test_apparent_mass PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 # rotation_centre: the airflow the data see when their rates are rotations about the reference point.
 hq_test(test_rotation_centre SOURCES test_rotation_centre.c LIBS hq_dynamics)
+# A model with other control surfaces (hq_model_with_surfaces) against the shipped Flying-V.
+hq_test(test_model_surfaces SOURCES test_model_surfaces.c LIBS hq_dynamics)

@@ -58,6 +58,11 @@ typedef int (*hq_expr_lookup)(const char *name, int len, void *ctx);
 hq_status hq_expr_compile(hq_expr *e, const char *text, hq_expr_lookup lookup, void *ctx,
                           int *err_offset, char *err, size_t errlen);
 
+/* Renumber the variables of a compiled expression: variable v becomes map[v] (nvars entries).
+ * Returns 0, or -1 (e unchanged) when it uses a variable mapped to -1 or outside the map: a model
+ * rebuilt with other effectors (hq_model_with_surfaces) keeps the expressions it can. */
+int hq_expr_remap(hq_expr *e, const int *map, int nvars);
+
 /* Evaluate with vars[] indexed as resolved at compile time. Pure, no allocation. */
 double hq_expr_eval(const hq_expr *e, const double *vars);
 
