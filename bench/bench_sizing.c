@@ -29,7 +29,7 @@ static int run(const hq_avl *g, int nstrip, int nhinge, int split, int repeats)
   for (int h = 0; h < nhinge; h++) xh[h] = 0.95 - 0.3 * h / (nhinge > 1 ? nhinge - 1 : 1);
   const double tip = hq_avl_surface_span(&g->surfaces[0]), b = g->bref; /* the wing from its root at y 0 */
   double y0 = tip - 8 * 0.028 * b;
-  hq_vlm_region rg = {0, y0 / tip, 1.0, nstrip, nhinge, xh, 1.0};
+  hq_vlm_region rg = {0, y0 / tip, 1.0, nstrip, nhinge, xh, 1.0, 0};
   size_t n = (size_t)nstrip * nhinge;
   double *a8 = malloc(n * sizeof *a8), *p8 = malloc(4 * n * 2 * sizeof *p8), need[8], limit[4];
   hq_diag d;

@@ -42,7 +42,7 @@ int main(void)
   hq_vlm_solve(v, &c, r, NULL);
   double t2 = now();
   double xh[4] = {0.65, 0.7, 0.75, 0.8}, parts[8 * 4 * HQ_VLM_NCOEF];
-  hq_vlm_region rg = {0, 0.4, 1.0, 8, 4, xh, -1.0};
+  hq_vlm_region rg = {0, 0.4, 1.0, 8, 4, xh, -1.0, 0};
   int st = hq_vlm_region_derivs(v, &c, &rg, parts, NULL, &d);
   double t3 = now();
   printf("bench_vlm: %d vortices, %d strips\n", hq_vlm_n_vortex(v), hq_vlm_n_strip(v));

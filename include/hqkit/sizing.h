@@ -136,6 +136,17 @@ hq_status hq_sizing_candidates_from_lattice(const hq_avl *g, const hq_vlm_option
                                             int ncase, const hq_sizing_condition *cases, double *area, double *power,
                                             hq_diag *d);
 
+/* A layout's surfaces as model tables: for surface j (parts s0..s1 at its hinge) and side
+ * (0 the image, y < 0; 1 the defined side), the derivative per rad of CX CY CZ Cl Cm Cn (the
+ * model's body axes about the geometry's reference point, as hqkit vlm --tables writes them) at
+ * every alpha (rad) and Mach of the grid: out[(((j * 2 + side) * 6 + k) * nalpha + ia) * nmach + im].
+ * Deflections in the mirror sense (on a wing both sides positive trailing edge down), as the
+ * lattice tables' per-side controls. One factorisation per Mach. The region's sgndup is not used. Errors: HQ_EUSAGE (a surface
+ * outside the region, Mach outside [0, 1)), the lattice's. */
+hq_status hq_sizing_layout_tables(const hq_avl *g, const hq_vlm_options *o, const hq_vlm_region *rg, int nsurf,
+                                  const hq_sizing_surface *surf, int nalpha, const double *alpha, int nmach,
+                                  const double *mach, double *out, hq_diag *d);
+
 #ifdef __cplusplus
 }
 #endif

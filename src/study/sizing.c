@@ -147,7 +147,7 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
   for (int k = 0; k <= rcfg->nparts; k++) z->y[k] = rcfg->y0 + (rcfg->y1 - rcfg->y0) * k / rcfg->nparts;
   /* the wing's pairs are moved alike and opposite by the candidates' own rule; the rudders both
    * the same way, which on a mirrored fin pair is the image moved opposite (AVL's SgnDup -1) */
-  hq_vlm_region rg = {surface, eta0, eta1, rcfg->nparts, rcfg->nhinges, rcfg->xhinge, naxes == 1 ? -1.0 : 1.0};
+  hq_vlm_region rg = {surface, eta0, eta1, rcfg->nparts, rcfg->nhinges, rcfg->xhinge, naxes == 1 ? -1.0 : 1.0, 0};
   size_t ncol = (size_t)rcfg->nparts * rcfg->nhinges, na = (size_t)naxes;
   hq_sizing_condition *cond = malloc((size_t)z->ncases * sizeof *cond);
   z->area = malloc(ncol * sizeof *z->area);

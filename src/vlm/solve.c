@@ -621,7 +621,7 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
 {
   hq_status st = check_cond(v, c, d);
   if (st) return st;
-  int N = v->nv, ns = v->ns, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh;
+  int N = v->nv, ns = v->ns, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh * (rg->split_sides ? 2 : 1);
   int *part = malloc((size_t)ns * sizeof *part);
   double *rhs = malloc((size_t)N * ncol * sizeof *rhs);
   if (!part || !rhs) {
@@ -640,14 +640,15 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
   for (int s = 0; s < ns; s++) {
     if (part[s] < 0) continue;
     const hq_vlm_strip_geom *S = &v->s[s];
-    double sg = S->dup ? rg->sgndup : 1.0;
+    double sg = S->dup && !rg->split_sides ? rg->sgndup : 1.0;
+    int side = rg->split_sides && S->dup; /* split: the image's columns after the defined side's */
     for (int h = 0; h < nh; h++) {
       double xh = rg->xhinge[h], ax[3];
       for (int k = 0; k < 3; k++) ax[k] = S->le_r[k] - S->le_l[k];
       ax[0] += xh * (S->c_r - S->c_l);
       double nrm = sqrt(dot(ax, ax));
       for (int k = 0; k < 3; k++) ax[k] /= nrm;
-      double *col = &rhs[(size_t)(h * np + part[s]) * N];
+      double *col = &rhs[(size_t)((side * nh + h) * np + part[s]) * N];
       for (int i = S->first; i < S->first + S->n; i++) {
         /* the same hinge rule as CONTROL: a panel crossed by the hinge tilts by the fraction
          * of its chord aft of it */

@@ -226,7 +226,7 @@ static void test_flying_v(void)
   const double tip = hq_avl_surface_span(&g->surfaces[0]), b = g->bref; /* the wing from its root at y 0 */
   /* two routes: the model's elevon as one part */
   double x75 = 0.75;
-  hq_vlm_region el = {0, 21.5 / tip, 30.5 / tip, 1, 1, &x75, 1.0};
+  hq_vlm_region el = {0, 21.5 / tip, 30.5 / tip, 1, 1, &x75, 1.0, 0};
   hq_sizing_condition c1 = {6 * M_PI / 180, 0.3, 1.0};
   double area1, pw[2];
   CHECK(hq_sizing_candidates_from_lattice(g, NULL, &el, 2, 1, &c1, &area1, pw, &d) == HQ_OK);
@@ -254,7 +254,7 @@ static void test_flying_v(void)
   /* the method's discretisation */
   static const double xh[4] = {0.95, 0.85, 0.75, 0.65};
   double y0 = tip - 8 * 0.028 * b;
-  hq_vlm_region rg = {0, y0 / tip, 1.0, 8, 4, xh, 1.0};
+  hq_vlm_region rg = {0, y0 / tip, 1.0, 8, 4, xh, 1.0, 0};
   static const hq_sizing_condition cases[4] = {
     {12 * M_PI / 180, 0.2, 1.0}, {8 * M_PI / 180, 0.3, 1.0}, {4 * M_PI / 180, 0.6, 1.0}, {2.5 * M_PI / 180, 0.85, 1.0}};
   static double area[32], power[4 * 32 * 2], need[8], limit[4];

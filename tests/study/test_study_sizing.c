@@ -35,7 +35,7 @@ static void surface_power(const hq_avl *g, double y0, double y1, double xh, doub
   hq_vlm_cond_init(v, &c, alpha);
   double col[HQ_VLM_NCOEF];
   for (int a = 0; a < 2; a++) {
-    hq_vlm_region r = {0, y0 / span, y1 / span, 1, 1, &xh, a == 0 ? 1.0 : -1.0};
+    hq_vlm_region r = {0, y0 / span, y1 / span, 1, 1, &xh, a == 0 ? 1.0 : -1.0, 0};
     CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
     pw[a] = fabs(col[a == 0 ? HQ_VLM_CM : HQ_VLM_CROLL_B]);
   }
@@ -147,7 +147,7 @@ int main(void)
       hq_vlm_cond c;
       hq_vlm_cond_init(v, &c, k->alpha);
       double along = hq_avl_surface_span(&g->surfaces[1]);
-      hq_vlm_region r = {1, zr->y[u->s0] / along, zr->y[u->s1 + 1] / along, 1, 1, &xh, -1.0};
+      hq_vlm_region r = {1, zr->y[u->s0] / along, zr->y[u->s1 + 1] / along, 1, 1, &xh, -1.0, 0};
       CHECK(hq_vlm_region_derivs(v, &c, &r, col, NULL, &d) == HQ_OK);
       CHECK(fabs(col[HQ_VLM_CYAW_B]) * k->factor * k->limit >= k->need[0] * (1 - 1e-9));
       if (p == 0 && j == 0) {

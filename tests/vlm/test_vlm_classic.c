@@ -156,7 +156,7 @@ static void symmetry_and_candidates(void)
   /* candidate region over the whole trailing edge at the flap's hinge: the sum of the strips
    * equals the one-part region and equals the file's flap (same hinge line and rule) */
   double xh[3] = {0.6, 0.75, 0.85};
-  hq_vlm_region rg = {0, 0.0, 1.0, 4, 3, xh, 1.0};
+  hq_vlm_region rg = {0, 0.0, 1.0, 4, 3, xh, 1.0, 0};
   double parts[4 * 3 * HQ_VLM_NCOEF], whole[3 * HQ_VLM_NCOEF], col[HQ_VLM_NCOEF];
   int counts[4];
   CHECK(hq_vlm_region_derivs(v, &c, &rg, parts, counts, NULL) == HQ_OK);

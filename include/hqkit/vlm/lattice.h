@@ -134,9 +134,12 @@ typedef struct {
   int nhinge;
   const double *xhinge;       /* nhinge values in (0, 1) */
   double sgndup;
+  int split_sides;            /* 1: the image's parts are columns of their own (deflected in the
+                                 mirror sense, sgndup not used), after the defined side's */
 } hq_vlm_region;
 
-/* out: nstrip * nhinge * HQ_VLM_NCOEF, out[(h * nstrip + s) * HQ_VLM_NCOEF + k].
+/* out: nstrip * nhinge * HQ_VLM_NCOEF, out[(h * nstrip + s) * HQ_VLM_NCOEF + k]; with split_sides
+ * twice that, the image's at out[((nhinge + h) * nstrip + s) * HQ_VLM_NCOEF + k].
  * lattice_strips (may be NULL): nstrip counts of lattice strips in each part.
  * Errors: HQ_EINPUT for a bad region (empty part, hinge outside 0..1, unknown surface). */
 hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
