@@ -175,7 +175,7 @@ typedef struct {
  * effectors (after them, in the order given), each with one term per coefficient: a table of
  * its derivative per rad against alpha (rad; extrapolated linearly) and Mach (held outside the
  * grid) times its deflection, in the model's axes about its reference point, as the vortex
- * lattice's tables are. In dataset i the new terms are scaled by the table scale[i] (a
+ * lattice's tables are. In dataset i a surface's terms are scaled by its table scale[i] (a
  * calibration such as a RANS effectiveness factor; NULL or "" none). Everything else (masses,
  * engines, inputs, configuration, the other terms) is the base's; the base is not changed and
  * need not outlive the result (hq_model_free it). Errors: HQ_EUSAGE naming the bad entry (an
@@ -184,6 +184,7 @@ typedef struct {
 typedef struct {
   hq_effector effector;           /* name, stops, rate, actuator, mixing (the base's input indices) */
   const double *deriv[HQ_NCOEFF]; /* d(coefficient)/d(deflection), per rad: [ia * nmach + im]; NULL: 0 */
+  const char *const *scale;       /* per dataset of the base: the table scaling its terms, or NULL */
 } hq_model_surface;
 
 typedef struct {
@@ -193,7 +194,6 @@ typedef struct {
   const hq_model_surface *surface;
   int nalpha, nmach;
   const double *alpha, *mach;     /* the tables' breakpoints, increasing (alpha in rad) */
-  const char *const *scale;       /* per dataset of the base, or NULL */
 } hq_model_surfaces;
 
 hq_model *hq_model_with_surfaces(const hq_model *base, const hq_model_surfaces *s, hq_diag *d);

@@ -56,11 +56,13 @@ static hq_status check(const hq_model *b, const hq_model_surfaces *s, hq_diag *d
         return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "model surfaces: '%s' mixes input %d (the model has %d)", e->name,
                            e->input[k], b->ninputs);
   }
-  if (s->scale)
-    for (int i = 0; i < b->ndatasets; i++)
-      if (s->scale[i] && s->scale[i][0] && hq_model_table_index(b, s->scale[i]) < 0)
-        return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "model surfaces: dataset '%s' scales by '%s', not a table of the model",
-                           b->datasets[i].name, s->scale[i]);
+  for (int j = 0; j < s->nsurface; j++) {
+    const char *const *sc = s->surface[j].scale;
+    for (int i = 0; sc && i < b->ndatasets; i++)
+      if (sc[i] && sc[i][0] && hq_model_table_index(b, sc[i]) < 0)
+        return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "model surfaces: '%s' is scaled by '%s' in dataset '%s', not a table of "
+                           "the model", s->surface[j].effector.name, sc[i], b->datasets[i].name);
+  }
   return HQ_OK;
 }
 
@@ -219,10 +221,10 @@ hq_model *hq_model_with_surfaces(const hq_model *b, const hq_model_surfaces *s, 
         continue;
       ds->terms[ds->nterms++] = t;
     }
-    const char *sc = s->scale ? s->scale[i] : NULL;
-    int scale_table = sc && sc[0] ? hq_model_table_index(b, sc) : -1;
     for (int j = 0; j < s->nsurface; j++)
       for (int c = 0; c < HQ_NCOEFF; c++) {
+        const char *sc = s->surface[j].scale ? s->surface[j].scale[i] : NULL;
+        int scale_table = sc && sc[0] ? hq_model_table_index(b, sc) : -1;
         hq_aero_term *t = &ds->terms[ds->nterms++];
         memset(t, 0, sizeof *t);
         snprintf(t->name, sizeof t->name, "%s_%s", coeff_names[c], s->surface[j].effector.name);

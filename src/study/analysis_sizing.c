@@ -97,6 +97,26 @@ static hq_status read_calibration(const hq_yread *r, const hq_analysis *a, hq_yn
 }
 
 /* The control must be searched by some manoeuvre of the study. */
+/* `replaces: [effector, ...]`: the model's effectors in the region. */
+static hq_status read_replaces(const hq_yread *r, const hq_analysis *a, hq_ynode *v, hq_analysis_sizing_region *z)
+{
+  hq_status st = hq_yread_expect(r, v, HQ_YNODE_SEQUENCE, "sizing: replaces");
+  if (st) return st;
+  if (v->n < 1 || v->n > HQ_ANALYSIS_MAX_LIST)
+    return hq_ynode_error(r->doc, v, r->d, "sizing: replaces: 1 to %d effectors of the model", HQ_ANALYSIS_MAX_LIST);
+  for (int i = 0; i < v->n; i++) {
+    hq_ynode *e = v->items[i];
+    if ((st = hq_yread_scalar(r, e, "sizing: replaces"))) return st;
+    int k = hq_model_effector(a->model, e->text);
+    if (k < 0) return hq_ynode_error(r->doc, e, r->d, "sizing: replaces: the model has no effector '%s'", e->text);
+    for (int j = 0; j < i; j++)
+      if (z->replaces[j] == k) return hq_ynode_error(r->doc, e, r->d, "sizing: replaces: '%s' is given twice", e->text);
+    z->replaces[i] = k;
+  }
+  z->nreplaces = v->n;
+  return HQ_OK;
+}
+
 static hq_status check_searched(const hq_yread *r, const hq_analysis *a, hq_ynode *n, const char *key, const char *ctl)
 {
   for (int m = 0; m < a->nmanoeuvres; m++)
@@ -155,11 +175,24 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
         (st = check_searched(r, a, n, "yaw", z->yaw)))
       return st;
     if ((v = hq_ynode_get(rud, "calibration")) && (st = read_calibration(r, a, v, &z->rudder))) return st;
-    static const char *const rkeys[] = {"region", "calibration", NULL};
+    if ((v = hq_ynode_get(rud, "replaces")) && (st = read_replaces(r, a, v, &z->rudder))) return st;
+    static const char *const rkeys[] = {"region", "calibration", "replaces", NULL};
     if ((st = hq_ynode_check_keys(r->doc, rud, "sizing: rudder", rkeys, r->d))) return st;
   }
+  if ((v = hq_ynode_get(n, "replaces")) && (st = read_replaces(r, a, v, &z->wing))) return st;
+  if ((v = hq_ynode_get(n, "verify"))) {
+    if ((st = hq_yread_scalar(r, v, "verify"))) return st;
+    if (strcmp(v->text, "true") && strcmp(v->text, "false"))
+      return hq_ynode_error(r->doc, v, r->d, "sizing: verify: expected true or false, got '%s'", v->text);
+    z->verify = strcmp(v->text, "true") == 0;
+    if (z->verify && !z->wing.nreplaces)
+      return hq_ynode_error(r->doc, v, r->d, "sizing: verify needs 'replaces:', the model's effectors in the region "
+                            "that a layout's surfaces take the place of");
+    if (z->verify && rud && !z->rudder.nreplaces)
+      return hq_ynode_error(r->doc, v, r->d, "sizing: verify needs 'replaces:' in 'rudder:' too");
+  }
   static const char *const keys[] = {"region", "limit", "aileron_travel", "max_surfaces", "pitch", "roll", "yaw",
-                                     "calibration", "rudder", NULL};
+                                     "calibration", "rudder", "replaces", "verify", NULL};
   if ((st = hq_ynode_check_keys(r->doc, n, "sizing", keys, r->d))) return st;
   if ((st = check_geometry(r, a, &z->wing, n, hq_ynode_get(n, "region")))) return st;
   return rud ? check_geometry(r, a, &z->rudder, n, hq_ynode_get(rud, "region")) : HQ_OK;

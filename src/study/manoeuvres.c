@@ -49,9 +49,15 @@ hq_status hq_study_manoeuvre_jobs(const hq_analysis *a, int npoints, const hq_an
 hq_status hq_study_point_setup(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_trim_target *t,
                                hq_diag *d)
 {
+  return hq_study_point_setup_model(a, a->model, p, ac, t, d);
+}
+
+hq_status hq_study_point_setup_model(const hq_analysis *a, const hq_model *m, const hq_analysis_point *p, hq_aircraft *ac,
+                                     hq_trim_target *t, hq_diag *d)
+{
   hq_condition c;
   hq_point_condition(a, p, &c);
-  hq_status s = hq_condition_apply(a->model, &c, ac, t, d);
+  hq_status s = hq_condition_apply(m, &c, ac, t, d);
   if (s || !a->trim_inputs_given) return s;
   const char *names[HQ_TRIM_NAXES] = {0};
   names[HQ_TRIM_PITCH] = a->trim_pitch, names[HQ_TRIM_ROLL] = a->trim_roll, names[HQ_TRIM_YAW] = a->trim_yaw;

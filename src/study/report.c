@@ -161,5 +161,7 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
   if (!st && s->sizing) st = write_one(dir, "sizing.md", hq_report_write_sizing_markdown, &rep, d);
   if (!st && s->sizing) st = write_one(dir, "sizing.csv", hq_report_write_sizing_csv, &rep, d);
   if (!st && s->sizing) st = write_one(dir, "sizing.json", hq_report_write_sizing_json, &rep, d);
+  if (!st && s->verify) st = write_one(dir, "verification.md", hq_report_write_verify_markdown, &rep, d);
+  if (!st && s->verify) st = write_one(dir, "verification.csv", hq_report_write_verify_csv, &rep, d);
   return st;
 }

@@ -97,6 +97,9 @@ hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep);
 hq_status hq_report_write_sizing_csv(FILE *f, const hq_report *rep);
 hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep);
 hq_status hq_report_write_manoeuvres_json(FILE *f, const hq_report *rep);
+/* The layouts re-flown (report_verify.c): verification.md, verification.csv. */
+hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep);
+hq_status hq_report_write_verify_csv(FILE *f, const hq_report *rep);
 /* The body of manoeuvres.md / .html in either markup (report_manoeuvre_tables.c). */
 void hq_report_write_manoeuvre_sections(FILE *f, const hq_analysis *a, const hq_study *s, int html);
 /* The figures: required deflection against Mach of one surface (every cell's largest deflection,

@@ -19,6 +19,18 @@ static int region_eta(const hq_avl_surface *S, double along, double *eta)
   return 0;
 }
 
+int hq_study_sizing_vlm_region(const hq_avl *g, const hq_analysis_sizing_region *rc, int naxes, hq_vlm_region *rg)
+{
+  int surface = hq_avl_surface_index(g, rc->surface);
+  double eta0, eta1;
+  if (surface < 0 || region_eta(&g->surfaces[surface], rc->y0, &eta0) || region_eta(&g->surfaces[surface], rc->y1, &eta1))
+    return -1;
+  /* the wing's pairs are moved alike and opposite by the candidates' own rule; the rudders both
+   * the same way, which on a mirrored fin pair is the image moved opposite (AVL's SgnDup -1) */
+  *rg = (hq_vlm_region){surface, eta0, eta1, rc->nparts, rc->nhinges, rc->xhinge, naxes == 1 ? -1.0 : 1.0, 0};
+  return 0;
+}
+
 /* The dataset's calibration factor at (alpha, mach): the model table's value there. */
 static double calibration(const hq_model *m, int table, double alpha, double mach)
 {
@@ -137,17 +149,13 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
   /* the region and its candidates at every case */
   hq_avl *g = NULL;
   if ((st = hq_avl_read(a->geometry_path, &g, d))) return st;
-  int surface = hq_avl_surface_index(g, rcfg->surface);
-  double eta0, eta1;
-  if (surface < 0 || region_eta(&g->surfaces[surface], rcfg->y0, &eta0) || region_eta(&g->surfaces[surface], rcfg->y1, &eta1)) {
+  hq_vlm_region rg;
+  if (hq_study_sizing_vlm_region(g, rcfg, naxes, &rg)) {
     hq_avl_free(g);
     return hq_diag_set(d, HQ_EINPUT, a->path, cfg->line, cfg->column, "sizing: the region is not on the geometry's "
                        "surface '%s'", rcfg->surface);
   }
   for (int k = 0; k <= rcfg->nparts; k++) z->y[k] = rcfg->y0 + (rcfg->y1 - rcfg->y0) * k / rcfg->nparts;
-  /* the wing's pairs are moved alike and opposite by the candidates' own rule; the rudders both
-   * the same way, which on a mirrored fin pair is the image moved opposite (AVL's SgnDup -1) */
-  hq_vlm_region rg = {surface, eta0, eta1, rcfg->nparts, rcfg->nhinges, rcfg->xhinge, naxes == 1 ? -1.0 : 1.0, 0};
   size_t ncol = (size_t)rcfg->nparts * rcfg->nhinges, na = (size_t)naxes;
   hq_sizing_condition *cond = malloc((size_t)z->ncases * sizeof *cond);
   z->area = malloc(ncol * sizeof *z->area);

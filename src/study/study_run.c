@@ -3,7 +3,8 @@
  * independent and writes only its own result slot, so the results (and the reports made
  * from them) are the same bytes whatever the thread count. Three phases, each a queue of such
  * jobs: the points and the stall searches; the manoeuvres' cells and authority searches (whose
- * targets may be multiples of the stall speeds); the sizing runs of the needs. */
+ * targets may be multiples of the stall speeds); the sizing runs of the needs; after the sizing,
+ * the cells re-flown with each sized layout. */
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,7 +18,8 @@ typedef struct {
   const hq_analysis *a;
   hq_study *s;
   hq_point_options opt;
-  int phase;                 /* 0 points and stall searches, 1 cells and searches, 2 sizing runs */
+  int phase;                 /* 0 points and stall searches, 1 cells and searches, 2 sizing runs,
+                                3 the layouts' verification runs */
   int njobs, next;
   int *done, total;          /* progress over the whole study */
   hq_study_progress_fn progress;
@@ -51,7 +53,8 @@ static hq_status run_job(queue *q, int i, hq_diag *d)
   case 0: return i < s->npoints ? run_point(q, i, d) : hq_study_stall_run(q->a, &s->stall[i - s->npoints], d);
   case 1: return i < s->ncells ? hq_study_cell_run(q->a, s, &s->cells[i], d)
                                : hq_study_search_run(q->a, s, &s->searches[i - s->ncells], d);
-  default: return hq_study_sizing_run_fly(q->a, s, &s->needs[i], d);
+  case 2: return hq_study_sizing_run_fly(q->a, s, &s->needs[i], d);
+  default: return hq_study_verify_fly(q->a, s, &s->verify->runs[i], d);
   }
 }
 
@@ -133,6 +136,9 @@ hq_status hq_study_run_progress(const hq_analysis *a, int nthreads, hq_study_pro
   if (!st) st = hq_study_needs(a, s->points, s->cells, s->searches, s->nsearches, &s->needs, &s->nneeds, d);
   if (!st) q.total = done + s->nneeds, q.phase = 2, q.njobs = s->nneeds, st = run_phase(&q, nthreads, d);
   if (!st) st = hq_study_size(a, s, &s->sizing, d); /* one thread: a search over the cases the searches gave */
+  if (!st) st = hq_study_verify_prepare(a, s, &s->verify, d); /* the layouts' models, one lattice each */
+  if (!st && s->verify)
+    q.total = done + s->verify->nruns, q.phase = 3, q.njobs = s->verify->nruns, st = run_phase(&q, nthreads, d);
   pthread_mutex_destroy(&q.lock);
   clock_gettime(CLOCK_MONOTONIC, &t1);
   s->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
@@ -153,6 +159,7 @@ void hq_study_free(hq_study *s)
   free(s->searches);
   free(s->needs);
   hq_study_sizing_free(s->sizing);
+  hq_study_verify_free(s->verify);
   memset(s, 0, sizeof *s);
 }
 

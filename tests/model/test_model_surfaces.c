@@ -51,8 +51,10 @@ int main(void)
   CHECK(t0 >= 0);
   const hq_table *g = b->tables[t0].table;
   hq_model_surface surf[2];
+  const char *scale[2] = {NULL, "k_surface"};
   for (int i = 0; i < 2; i++) {
     surf[i].effector = b->effectors[ie[i]];
+    surf[i].scale = scale;
     for (int k = 0; k < HQ_NCOEFF; k++) {
       char name[64];
       snprintf(name, sizeof name, "vlm_%s_%s", cnames[k], elevons[i]);
@@ -61,10 +63,9 @@ int main(void)
       if (t >= 0) CHECK(b->tables[t].table->n[0] == g->n[0] && b->tables[t].table->n[1] == g->n[1]);
     }
   }
-  const char *scale[2] = {NULL, "k_surface"};
   CHECK(b->ndatasets == 2 && strcmp(b->datasets[1].name, "rans-calibrated") == 0);
   hq_model_surfaces spec = {.nremove = 2, .remove = elevons, .nsurface = 2, .surface = surf, .nalpha = g->n[0],
-                            .nmach = g->n[1], .alpha = g->bp[0], .mach = g->bp[1], .scale = scale};
+                            .nmach = g->n[1], .alpha = g->bp[0], .mach = g->bp[1]};
   hq_diag d;
   hq_model *m = hq_model_with_surfaces(b, &spec, &d);
   if (!m) fprintf(stderr, "%s\n", d.message);
@@ -133,8 +134,10 @@ int main(void)
   s2[1].effector.max = INFINITY;
   CHECK(hq_model_with_surfaces(b, &bad, &d) == NULL && d.status == HQ_EUSAGE && strstr(d.message, "stops"));
   const char *bad_scale[2] = {NULL, "k_nothing"};
+  s2[1] = surf[1];
+  s2[1].scale = bad_scale;
   bad = spec;
-  bad.scale = bad_scale;
+  bad.surface = s2;
   CHECK(hq_model_with_surfaces(b, &bad, &d) == NULL && d.status == HQ_EUSAGE && strstr(d.message, "k_nothing"));
   double nan_table[64 * 8];
   for (int i = 0; i < g->n[0] * g->n[1]; i++) nan_table[i] = i == 3 ? NAN : 0.0;

@@ -95,6 +95,10 @@ int main(void)
   bad("sizing_search.yaml", HQ_EINPUT, 14, 9, "searches the authority of 'rudder'");
   bad("sizing_calibration.yaml", HQ_EINPUT, 14, 22, "no table 'no_such_table'");
   bad("sizing_rudder_span.yaml", HQ_EINPUT, 15, 20, "is not within the surface 'Winglet'");
+  bad("sizing_replaces_unknown.yaml", HQ_EINPUT, 14, 27, "no effector 'elevon_middle'");
+  bad("sizing_replaces_twice.yaml", HQ_EINPUT, 14, 27, "given twice");
+  bad("sizing_verify_no_replaces.yaml", HQ_EINPUT, 14, 11, "verify needs 'replaces:'");
+  bad("sizing_verify_bool.yaml", HQ_EINPUT, 15, 11, "expected true or false");
   bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
   bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
   bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");

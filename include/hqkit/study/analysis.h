@@ -93,6 +93,9 @@ typedef struct {
   double xhinge[HQ_ANALYSIS_MAX_HINGES];
   int calibration[HQ_ANALYSIS_MAX_LIST];        /* per study dataset: the model table of the region's
                                                    effectiveness factor k(alpha, mach), -1: none (1) */
+  int nreplaces;                                /* `replaces:` the model's effectors in the region, which
+                                                   a layout's surfaces take the place of (verify) */
+  int replaces[HQ_ANALYSIS_MAX_LIST];           /* model effector indices */
 } hq_analysis_sizing_region;
 
 typedef struct {
@@ -105,6 +108,7 @@ typedef struct {
   int max_surfaces;
   long max_nodes;
   char pitch[HQ_NAME_MAX], roll[HQ_NAME_MAX], yaw[HQ_NAME_MAX];   /* the controls whose searches give the needs */
+  int verify;                     /* `verify: true`: re-fly every cell with each layout (hqkit/study/verify.h) */
 } hq_analysis_sizing;
 
 typedef struct {

@@ -10,6 +10,7 @@
 #include "hqkit/study/analysis.h"
 #include "hqkit/study/manoeuvres.h"
 #include "hqkit/study/sizing.h"
+#include "hqkit/study/verify.h"
 #include "hqkit/vlm/avl.h"
 #include "hqkit/hq.h"
 #include "hqkit/core/json.h"
@@ -132,6 +133,7 @@ typedef struct hq_study {
   hq_study_search *searches;
   hq_study_need *needs;
   hq_study_sizing *sizing;   /* `sizing:` (hqkit/study/sizing.h), NULL without */
+  struct hq_study_verify *verify; /* `sizing: {verify: true}` (hqkit/study/verify.h), NULL without */
   double seconds;            /* wall time of the evaluation */
 } hq_study;
 
@@ -139,6 +141,9 @@ typedef struct hq_study {
  * study's trim inputs. */
 hq_status hq_study_point_setup(const hq_analysis *a, const hq_analysis_point *p, hq_aircraft *ac, hq_trim_target *t,
                                hq_diag *d);
+/* The same on another model with the study's datasets, mass cases and configuration (a layout's). */
+hq_status hq_study_point_setup_model(const hq_analysis *a, const hq_model *m, const hq_analysis_point *p, hq_aircraft *ac,
+                                     hq_trim_target *t, hq_diag *d);
 /* The trim target at which manoeuvre m of the analysis is flown on aircraft ac from a point's own
  * target tp: hq_manoeuvre_target (the condition's, or a multiple of the lowest speed at which ac
  * trims it); *v_stall (may be NULL) that speed or NAN. HQ_ENUMERIC when that speed cannot be found. */

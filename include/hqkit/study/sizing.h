@@ -68,6 +68,10 @@ typedef struct hq_study_sizing {
 
 struct hq_study;
 
+/* The lattice region of an analysis region on geometry g (its arc fractions; naxes 1 the rudder's
+ * pairing, 2 the wing's); -1 when the geometry has no such surface. */
+int hq_study_sizing_vlm_region(const hq_avl *g, const hq_analysis_sizing_region *rc, int naxes, hq_vlm_region *rg);
+
 /* Size the analysis' region against the study's searches (after they ran), into *out (allocated
  * here: hq_study_sizing_free). A study without `sizing:` gets NULL. Errors: the lattice's, HQ_ENOMEM. */
 hq_status hq_study_size(const hq_analysis *a, const struct hq_study *s, hq_study_sizing **out, hq_diag *d);
