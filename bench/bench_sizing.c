@@ -4,7 +4,9 @@
  * what the region gives), then finer ones: 8 hinges from the lattice, each part cut into 2, 3
  * and 5 equal sub-parts (16, 24, 40 parts; a sub-part gets its share of the part's area and power,
  * as the lattice's 2 to 3 strips per part cannot resolve finer parts of their own), with their
- * branch-and-bound nodes. Run from the repository root: bench_sizing [repeats] */
+ * branch-and-bound nodes; up to 3 surfaces (the default), then up to HQ_SIZING_MAX_SURFACES on the
+ * coarsest and the finest. Wall and CPU time per sizing. Run from the repository root:
+ * bench_sizing [repeats] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,7 +23,7 @@ static double now(void)
 
 static const long node_limit = 100000000; /* about 10 s */
 
-static int run(const hq_avl *g, int nstrip, int nhinge, int split, int repeats)
+static int run(const hq_avl *g, int nstrip, int nhinge, int split, int nsurf, int repeats)
 {
   static const hq_sizing_condition cases[4] = {
     {12 * M_PI / 180, 0.2, 1.0}, {8 * M_PI / 180, 0.3, 1.0}, {4 * M_PI / 180, 0.6, 1.0}, {2.5 * M_PI / 180, 0.85, 1.0}};
@@ -66,11 +68,14 @@ static int run(const hq_avl *g, int nstrip, int nhinge, int split, int repeats)
   hq_sizing_options o;
   hq_sizing_options_default(&o);
   o.max_nodes = node_limit;
+  o.max_surfaces = nsurf;
   double t0 = now();
+  clock_t c0 = clock();
   for (int r = 0; r < repeats; r++) hq_sizing_optimal(&p, &o, &best, &st, &d);
-  double t = (now() - t0) / repeats;
-  printf("%3d parts x %d hinges x 3 axis sets, 4 cases: %10.4f s per sizing, %10ld nodes, area %.4f m^2, %d surfaces, "
-         "margin %.4f%s\n", nstrip, nhinge, t, st.nodes, best.area, best.nsurf, best.margin,
+  double t = (now() - t0) / repeats, cpu = (double)(clock() - c0) / CLOCKS_PER_SEC / repeats;
+  printf("%3d parts x %d hinges x 3 axis sets, up to %d surfaces, 4 cases: %9.4f s per sizing (CPU %.4f s), %10ld "
+         "nodes, area %.4f m^2, %d surfaces, margin %.4f%s\n", nstrip, nhinge, nsurf, t, cpu, st.nodes, best.area,
+         best.nsurf, best.margin,
          st.complete ? "" : " (stopped at the node limit: the best found, not proven least)");
   free(area), free(power);
   return 0;
@@ -85,9 +90,11 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s\n", d.message);
     return 1;
   }
-  int rc = run(g, 8, 4, 1, repeats);
+  int rc = run(g, 8, 4, 1, 3, repeats);
   static const int split[] = {1, 2, 3, 5};
-  for (int k = 0; k < 4 && !rc; k++) rc = run(g, 8, 8, split[k], 1);
+  for (int k = 0; k < 4 && !rc; k++) rc = run(g, 8, 8, split[k], 3, 1);
+  if (!rc) rc = run(g, 8, 4, 1, HQ_SIZING_MAX_SURFACES, repeats);
+  if (!rc) rc = run(g, 8, 8, 5, HQ_SIZING_MAX_SURFACES, 1);
   hq_avl_free(g);
   return rc;
 }

@@ -92,14 +92,35 @@ typedef struct {
                                max_nodes */
 } hq_sizing_stats;
 
-/* The layout of least area that meets every case with the margin asked, exactly (branch and
- * bound over the surfaces from the tip inboard: a surface is a run, a hinge and an axis set;
- * a branch is cut when its area reaches the best's, or when even every remaining part at its
- * most powerful hinge, serving every axis at full travel, could not meet a case). Ties go to
- * the layout found first in the search order (fewer surfaces, then outboard runs, then lower
- * hinge index, then axis set), so the answer is deterministic. HQ_EUSAGE for a bad problem or options. */
+/* The layout of least area that meets every case with the margin asked, exactly: branch and
+ * bound over the surfaces from the tip inboard (a surface is a run, a hinge and an axis set). A
+ * branch is cut when a Lagrangian bound on the area of any layout it leads to reaches the best
+ * area found: with a weight on every case's need on every axis (raised once at the root by
+ * subgradient ascent), any layout that meets every case has an area of at least the weighted needs
+ * plus, over its surfaces, their area less the most their travel adds to the weighted moments; the
+ * least of that sum over what is left (runs of the parts inboard, at most the surfaces left) is a
+ * dynamic programme tabled once, so each bound is a look-up. A branch is also cut when even every
+ * remaining part at its most powerful hinge, serving every axis at full travel, could not meet a
+ * case. The layouts the programme picks during the ascent that meet every case give the search an
+ * area to beat from the start. Ties go to the layout first in the search order (fewer surfaces, then
+ * outboard runs, then lower hinge index, then axis set), so the answer is deterministic. HQ_EUSAGE
+ * for a bad problem or options. */
 hq_status hq_sizing_optimal(const hq_sizing_problem *p, const hq_sizing_options *o, hq_sizing_layout *best,
                             hq_sizing_stats *st, hq_diag *d);
+
+/* Margins closer than this are one level of the Pareto front. */
+#define HQ_SIZING_PARETO_STEP 1e-9
+
+/* The Pareto front of total area against worst-case margin: the layouts no other beats on both,
+ * least area first (each the least area for every margin up to its own, its margin strictly above
+ * the one before, by HQ_SIZING_PARETO_STEP at least). Exact, by the search above repeated: the least
+ * area at o->min_margin, then at just above the margin that layout achieved, until no layout
+ * reaches the margin (of equal areas the one with more margin is kept). front has room for
+ * max_points; st (may be NULL) sums the nodes, found 0 for an empty front, complete 0 when a search
+ * stopped at max_nodes or the front had more than max_points points (the first max_points kept).
+ * HQ_EUSAGE as hq_sizing_optimal, or max_points < 1. */
+hq_status hq_sizing_pareto(const hq_sizing_problem *p, const hq_sizing_options *o, int max_points,
+                           hq_sizing_layout *front, int *npoints, hq_sizing_stats *st, hq_diag *d);
 
 /* The method's sequential procedure (spec/method.md section 8), for a two-axis region (pitch,
  * roll): the aileron from the tip inboard, at the hinge and inboard edge of least area with which

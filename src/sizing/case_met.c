@@ -12,20 +12,20 @@
 /* met within a relative 1e-12 of the need (sums of a few products) */
 static int enough(double got, double need) { return got >= need * (1 - 1e-12) - 1e-300; }
 
-int hq_sizing_met_with(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t, const double *extra)
+int hq_sizing_met_powers(const hq_sizing_problem *p, int n, const unsigned *axes, const double *pw, int c, double t,
+                         const double *extra)
 {
   double L = t * p->limit[c];
   const double *need = &p->need[c * p->naxes];
   double got[HQ_SIZING_NAXES] = {extra ? extra[0] * L : 0, extra && p->naxes > 1 ? extra[1] * L : 0};
   double sp[HQ_SIZING_MAX_SURFACES], sr[HQ_SIZING_MAX_SURFACES];
   int ns = 0;
-  for (int j = 0; j < l->nsurf; j++) {
-    const hq_sizing_surface *s = &l->surf[j];
-    double a0 = fabs(hq_sizing_surface_power(p, s, c, 0));
-    double a1 = p->naxes > 1 ? fabs(hq_sizing_surface_power(p, s, c, 1)) : 0;
-    if (s->axes == 1) got[0] += a0 * L;
-    else if (s->axes == 2) got[1] += a1 * L;
-    else if (s->axes == 3) { /* shared: in the order of least roll lost per pitch, the pitchless last */
+  for (int j = 0; j < n; j++) {
+    double a0 = pw[j * p->naxes];
+    double a1 = p->naxes > 1 ? pw[j * p->naxes + 1] : 0;
+    if (axes[j] == 1) got[0] += a0 * L;
+    else if (axes[j] == 2) got[1] += a1 * L;
+    else if (axes[j] == 3) { /* shared: in the order of least roll lost per pitch, the pitchless last */
       int k = ns++;
       while (k > 0 && (sp[k - 1] == 0 || (a0 > 0 && sr[k - 1] * a0 > a1 * sp[k - 1]))) {
         sp[k] = sp[k - 1], sr[k] = sr[k - 1];
@@ -44,6 +44,17 @@ int hq_sizing_met_with(const hq_sizing_problem *p, const hq_sizing_layout *l, in
     got[0] += sp[k] * a;
   }
   return enough(got[0], need[0]) && enough(got[1], need[1]);
+}
+
+int hq_sizing_met_with(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t, const double *extra)
+{
+  double pw[HQ_SIZING_MAX_SURFACES * HQ_SIZING_NAXES];
+  unsigned axes[HQ_SIZING_MAX_SURFACES];
+  for (int j = 0; j < l->nsurf; j++) {
+    axes[j] = l->surf[j].axes;
+    for (int a = 0; a < p->naxes; a++) pw[j * p->naxes + a] = fabs(hq_sizing_surface_power(p, &l->surf[j], c, a));
+  }
+  return hq_sizing_met_powers(p, l->nsurf, axes, pw, c, t, extra);
 }
 
 int hq_sizing_case_met(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t)

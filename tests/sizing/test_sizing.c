@@ -5,7 +5,10 @@
  * area over every layout of up to three surfaces, each layout judged by a feasibility test
  * written here by another route (the linear programme's vertices: every shared surface at no
  * pitch, all pitch, or the one fractional surface that closes the pitch need), to 1e-12. Also:
- * the margin asked is kept; a need no layout can meet is named; bad problems are refused.
+ * the margin asked is kept; a need no layout can meet is named; bad problems are refused. The
+ * Pareto front of area against margin equals the non-dominated set of every layout enumerated (150
+ * small problems), and on medium problems (9 to 12 parts) the search's least area equals an
+ * enumeration cut only by the area found so far.
  * On the Flying-V's lattice (models/flying-v/flying-v.avl): a one-part region over the model's
  * elevon (y 21.5 .. 30.5 m, x/c 0.75, section edges) has the planform area aft of the hinge from
  * the file's sections (trapezoids) and the lattice's own elevon Cm derivative (two routes, to
@@ -16,15 +19,17 @@
  * the exhaustive enumeration. */
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "hqkit/sizing.h"
 #include "hqkit/vlm.h"
 
-#define MAXS 8
+#define MAXS 8       /* the random problems' */
 #define MAXH 4
 #define MAXC 4
+#define ROOMS 12     /* the medium ones' parts */
 
 static uint64_t rng = 0x9E3779B97F4A7C15ull;
 static double uniform(void)
@@ -35,15 +40,16 @@ static double uniform(void)
 
 typedef struct {
   hq_sizing_problem p;
-  double area[MAXH * MAXS], power[MAXC * MAXH * MAXS * 2], need[MAXC * 2], limit[MAXC];
+  double area[MAXH * ROOMS], power[MAXC * MAXH * ROOMS * 2], need[MAXC * 2], limit[MAXC];
 } problem;
 
-static void make(problem *q)
+/* a random problem of up to maxs parts, maxh hinges and maxc cases */
+static void make_sized(problem *q, int maxs, int maxh, int maxc)
 {
   hq_sizing_problem *p = &q->p;
-  p->nstrip = 1 + (int)(uniform() * MAXS);
-  p->nhinge = 1 + (int)(uniform() * MAXH);
-  p->ncase = 1 + (int)(uniform() * MAXC);
+  p->nstrip = 1 + (int)(uniform() * maxs);
+  p->nhinge = 1 + (int)(uniform() * maxh);
+  p->ncase = 1 + (int)(uniform() * maxc);
   p->naxes = uniform() < 0.3 ? 1 : 2;
   for (int h = 0; h < p->nhinge; h++)
     for (int s = 0; s < p->nstrip; s++) q->area[h * p->nstrip + s] = (0.5 + uniform()) * (1 + h);
@@ -63,6 +69,8 @@ static void make(problem *q)
   }
   p->area = q->area, p->power = q->power, p->need = q->need, p->limit = q->limit;
 }
+
+static void make(problem *q) { make_sized(q, MAXS, MAXH, MAXC); }
 
 /* the feasibility of case c by the programme's vertices */
 static int met_by_vertices(const hq_sizing_problem *p, const hq_sizing_layout *l, int c, double t)
@@ -104,33 +112,51 @@ static int layout_met(const hq_sizing_problem *p, const hq_sizing_layout *l, dou
 }
 
 /* every layout of up to three surfaces (disjoint runs from the tip inboard, each with every
- * hinge and axis set): the least area that meets every case */
-static void enumerate(const hq_sizing_problem *p, double t, hq_sizing_layout *l, int top, double *best, long *count)
+ * hinge and axis set), each shown to visit with its area; visit returns 0 when no layout that adds
+ * surfaces to this one is wanted */
+typedef int (*visitor)(const hq_sizing_problem *p, const hq_sizing_layout *l, double area, void *ctx);
+
+static void enumerate(const hq_sizing_problem *p, hq_sizing_layout *l, int top, visitor visit, void *ctx, long *count)
 {
   (*count)++;
   double area = 0;
   for (int k = 0; k < l->nsurf; k++) area += hq_sizing_surface_area(p, &l->surf[k]);
-  if (area < *best && layout_met(p, l, t)) *best = area;
-  if (l->nsurf == 3) return;
+  if (!visit(p, l, area, ctx) || l->nsurf == 3) return;
   int sets = p->naxes == 1 ? 1 : 3;
   for (int s1 = top; s1 >= 0; s1--)
     for (int s0 = s1; s0 >= 0; s0--)
       for (int h = 0; h < p->nhinge; h++)
         for (int ax = 1; ax <= sets; ax++) {
           l->surf[l->nsurf++] = (hq_sizing_surface){s0, s1, h, (unsigned)ax};
-          enumerate(p, t, l, s0 - 1, best, count);
+          enumerate(p, l, s0 - 1, visit, ctx, count);
           l->nsurf--;
         }
 }
 
-static double exhaustive(const hq_sizing_problem *p, double t, long *count)
+struct least { double t, best; int prune; };
+
+/* the least area that meets every case; with prune, no surfaces added to a layout at or above the
+ * least area so far (they only add area): the same least, sooner */
+static int least_area(const hq_sizing_problem *p, const hq_sizing_layout *l, double area, void *ctx)
 {
-  double best = INFINITY;
+  struct least *x = ctx;
+  if (area < x->best && layout_met(p, l, x->t)) {
+    x->best = area;
+    return !x->prune;
+  }
+  return !x->prune || area < x->best;
+}
+
+static double exhaustive_by(const hq_sizing_problem *p, double t, int prune, long *count)
+{
+  struct least x = {t, INFINITY, prune};
   hq_sizing_layout l;
   memset(&l, 0, sizeof l);
-  enumerate(p, t, &l, p->nstrip - 1, &best, count);
-  return best;
+  enumerate(p, &l, p->nstrip - 1, least_area, &x, count);
+  return x.best;
 }
+
+static double exhaustive(const hq_sizing_problem *p, double t, long *count) { return exhaustive_by(p, t, 0, count); }
 
 static void test_against_enumeration(void)
 {
@@ -174,6 +200,118 @@ static void test_against_enumeration(void)
          "branch-and-bound nodes\n", agree, 400 - none, none, layouts, nodes);
   printf("the method's sequential layout found in %d two-axis problems; the optimal one smaller in %d\n", nseq, smaller);
   CHECK(agree == 400 - none && none < 100 && nseq > 50);
+}
+
+/* every layout that meets every case, with its area and its margin (1 - the least scale of the
+ * limits with which it meets them, by bisection to 1e-12 on the vertex route) */
+struct cloud { int n, cap; double (*pt)[2]; };
+
+static int collect(const hq_sizing_problem *p, const hq_sizing_layout *l, double area, void *ctx)
+{
+  struct cloud *x = ctx;
+  if (!layout_met(p, l, 1.0)) return 1;
+  double lo = 0, hi = 1;
+  if (layout_met(p, l, 0.0)) hi = 0;
+  while (hi - lo > 1e-12) {
+    double mid = 0.5 * (lo + hi);
+    if (layout_met(p, l, mid)) hi = mid;
+    else lo = mid;
+  }
+  if (x->n == x->cap) {
+    x->cap = x->cap ? 2 * x->cap : 1024;
+    x->pt = realloc(x->pt, (size_t)x->cap * sizeof *x->pt);
+    if (!x->pt) abort();
+  }
+  x->pt[x->n][0] = area, x->pt[x->n][1] = 1 - hi;
+  x->n++;
+  return 1;
+}
+
+static int by_area_then_margin(const void *a, const void *b)
+{
+  const double *x = a, *y = b;
+  if (x[0] != y[0]) return x[0] < y[0] ? -1 : 1;
+  return x[1] > y[1] ? -1 : x[1] < y[1];
+}
+
+/* The Pareto front against the non-dominated set of every layout (least area first; of areas
+ * equal to 1e-12 the most margin; margins closer than the front's step one level), on 150 small
+ * random problems (1 to 5 parts, 1 to 3 hinges, 1 to 3 cases): the same number of points, each the
+ * same area (1e-12) and margin (1e-9), each layout meeting every case with its margin. */
+static void test_pareto_against_enumeration(void)
+{
+  int agree = 0, points = 0, longest = 0, trials = 150;
+  for (int trial = 0; trial < trials; trial++) {
+    problem q;
+    make_sized(&q, 5, 3, 3);
+    struct cloud x = {0, 0, NULL};
+    hq_sizing_layout l;
+    memset(&l, 0, sizeof l);
+    long count = 0;
+    enumerate(&q.p, &l, q.p.nstrip - 1, collect, &x, &count);
+    if (x.n) qsort(x.pt, (size_t)x.n, sizeof *x.pt, by_area_then_margin);
+    double want[256][2];
+    int nw = 0;
+    for (int i = 0; i < x.n; i++) {
+      if (nw && x.pt[i][0] <= want[nw - 1][0] * (1 + 1e-12)) {
+        if (x.pt[i][1] > want[nw - 1][1]) want[nw - 1][1] = x.pt[i][1];
+        continue;
+      }
+      if (nw && x.pt[i][1] <= want[nw - 1][1] + HQ_SIZING_PARETO_STEP) continue;
+      if (nw < 256) want[nw][0] = x.pt[i][0], want[nw][1] = x.pt[i][1], nw++;
+    }
+    free(x.pt);
+    hq_sizing_layout front[256];
+    int n = -1;
+    hq_sizing_stats st;
+    hq_diag d;
+    CHECK(hq_sizing_pareto(&q.p, NULL, 256, front, &n, &st, &d) == HQ_OK && st.complete && st.found == (n > 0));
+    CHECK(n == nw);
+    int same = n == nw;
+    for (int k = 0; k < n && k < nw; k++) {
+      CHECK_REL(front[k].area, want[k][0], 1e-12, 0);
+      CHECK(fabs(front[k].margin - want[k][1]) <= 1e-9);
+      CHECK(layout_met(&q.p, &front[k], 1 - front[k].margin + 1e-9));
+      if (k) CHECK(front[k].area > front[k - 1].area && front[k].margin > front[k - 1].margin);
+      same = same && fabs(front[k].area - want[k][0]) <= 1e-12 * want[k][0] && fabs(front[k].margin - want[k][1]) <= 1e-9;
+    }
+    agree += same;
+    points += n;
+    if (n > longest) longest = n;
+  }
+  printf("Pareto front = the non-dominated layouts of the enumeration in %d of %d problems (%d points, at most %d)\n",
+         agree, trials, points, longest);
+  CHECK(agree == trials && longest >= 4);
+}
+
+/* Medium random problems (9 to 12 parts, up to 4 hinges and 4 cases, one or two axes): the search's
+ * least area equals the enumeration's with its own only cut (a layout at or above the least area
+ * so far is not extended), 1e-12; and within max_nodes the search says it stopped. */
+static void test_medium(void)
+{
+  int agree = 0, trials = 40;
+  long nodes = 0, layouts = 0;
+  for (int trial = 0; trial < trials; trial++) {
+    problem q;
+    do make_sized(&q, ROOMS, MAXH, MAXC);
+    while (q.p.nstrip < 9);
+    hq_sizing_options o;
+    hq_sizing_options_default(&o);
+    o.min_margin = trial % 4 == 1 ? 0.1 : 0;
+    hq_sizing_layout best;
+    hq_sizing_stats st;
+    hq_diag d;
+    CHECK(hq_sizing_optimal(&q.p, &o, &best, &st, &d) == HQ_OK && st.complete);
+    double ex = exhaustive_by(&q.p, 1 - o.min_margin, 1, &layouts);
+    nodes += st.nodes;
+    if (!st.found) { CHECK(isinf(ex)); agree++; continue; }
+    CHECK_REL(best.area, ex, 1e-12, 0);
+    CHECK(layout_met(&q.p, &best, 1 - o.min_margin));
+    agree += fabs(best.area - ex) <= 1e-12 * ex;
+  }
+  printf("medium problems: optimal = pruned enumeration in %d of %d (%ld layouts enumerated, %ld nodes)\n", agree,
+         trials, layouts, nodes);
+  CHECK(agree == trials);
 }
 
 static void test_unmet_and_bad(void)
@@ -313,6 +451,8 @@ int main(void)
 {
   test_flying_v();
   test_against_enumeration();
+  test_pareto_against_enumeration();
+  test_medium();
   test_unmet_and_bad();
   CHECK_DONE();
 }
