@@ -21,7 +21,7 @@ double hq_report_thrust(const hq_model *m, const hq_point_result *r)
 }
 
 /* kind: 0 plan view, 1 Dutch-roll chart (arg = category), 2 root map, 3 runs of condition arg,
- * 4 required deflection of effector arg, 5 sizing run of need arg */
+ * 4 required deflection of effector arg, 5 sizing run of need arg, 6 Pareto front of sized region arg */
 static hq_status one_figure(const hq_analysis *a, const hq_study *s, hq_report_figures *fs, int kind, int arg,
                              hq_diag *d)
 {
@@ -64,6 +64,13 @@ static hq_status one_figure(const hq_analysis *a, const hq_study *s, hq_report_f
     snprintf(g->caption, sizeof g->caption, "Sizing run of %s, %s: %s at k = %.4f", n->control, ds,
              a->manoeuvres[s->cells[s->searches[n->derivative_case].cell].manoeuvre].type->name,
              s->searches[n->derivative_case].result.k);
+  } else if (kind == 6) {
+    const char *region = arg == 0 ? "wing" : "rudder";
+    st = hq_report_sizing_pareto_chart(mem, s, arg, d);
+    snprintf(g->file, sizeof g->file, "sizing-pareto-%s.svg", region);
+    snprintf(g->caption, sizeof g->caption, "Pareto front of control-surface area against worst-case margin, %s: the "
+             "least area for each margin, per dataset and for both, with the optimal and the method's sequential layouts",
+             arg == 0 ? "outer wing (pitch and roll)" : "rudder (yaw)");
   } else {
     st = hq_report_dutch_roll_histories(mem, a, s, arg, d);
     snprintf(g->file, sizeof g->file, "dutch-roll-runs-%02d.svg", arg + 1);
@@ -93,7 +100,7 @@ static hq_status make_figures(const hq_analysis *a, const hq_study *s, hq_report
 }
 
 /* The manoeuvre report's: a required-deflection chart per deflected surface, a chart per sizing run
- * with a history. */
+ * with a history, a sized region's Pareto front. */
 static hq_status make_manoeuvre_figures(const hq_analysis *a, const hq_study *s, hq_report_figures *fs, hq_diag *d)
 {
   memset(fs, 0, sizeof *fs);
@@ -102,6 +109,12 @@ static hq_status make_manoeuvre_figures(const hq_analysis *a, const hq_study *s,
     if (hq_report_surface_deflected(s, e)) st = one_figure(a, s, fs, 4, e, d);
   for (int k = 0; k < s->nneeds && !st; k++)
     if (s->needs[k].run.done && s->needs[k].run.nsamples >= 2) st = one_figure(a, s, fs, 5, k, d);
+  int r = 0;
+  for (const hq_study_sizing *z = s->sizing; z && !st; z = z->rudder, r++) {
+    int points = 0;
+    for (int p = 0; z->done && p < z->nproblems; p++) points += z->problem[p].npareto;
+    if (points) st = one_figure(a, s, fs, 6, r, d);
+  }
   return st;
 }
 

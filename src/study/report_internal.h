@@ -104,6 +104,9 @@ void hq_report_write_manoeuvre_sections(FILE *f, const hq_analysis *a, const hq_
  * (report_manoeuvre_plots.c). */
 hq_status hq_report_deflection_chart(FILE *f, const hq_analysis *a, const hq_study *s, int effector, hq_diag *d);
 hq_status hq_report_sizing_run_chart(FILE *f, const hq_analysis *a, const hq_study *s, int need, hq_diag *d);
+/* The Pareto front of area against worst-case margin of sized region `region` (0 the wing, 1 the
+ * rudder), every problem's, with its optimal and sequential layouts (report_manoeuvre_plots.c). */
+hq_status hq_report_sizing_pareto_chart(FILE *f, const hq_study *s, int region, hq_diag *d);
 /* Surfaces deflected by at least one flown cell (the others are named, not charted). */
 int hq_report_surface_deflected(const hq_study *s, int effector);
 /* The cell of the same manoeuvre at the same condition, mass case and CG with dataset ds, or -1. */

@@ -3,7 +3,9 @@
  * (every flown cell's largest deflection with the nominal data; one series per manoeuvre and
  * dataset, a marker shape per manoeuvre and a colour per dataset; the surface's stop drawn), and
  * the time history of a need's sizing run (the control's surfaces with their stop, bank,
- * sideslip, flight path). Every series is labelled in the legend. */
+ * sideslip, flight path), and a sized region's Pareto front of area against worst-case margin (per
+ * dataset and for both: the least area for a margin as steps, the optimal and the method's
+ * sequential layouts marked). Every series is labelled in the legend. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -100,6 +102,55 @@ hq_status hq_report_sizing_run_chart(FILE *f, const hq_analysis *a, const hq_stu
     double ly[5] = {limit, limit, NAN, -limit, -limit};
     snprintf(label, sizeof label, "surface stops +-%.4g deg", limit);
     st = hq_plot_line(p, label, lx, ly, 5);
+  }
+  return finish(p, st, f, d);
+}
+
+hq_status hq_report_sizing_pareto_chart(FILE *f, const hq_study *s, int region, hq_diag *d)
+{
+  const hq_study_sizing *z = s->sizing;
+  for (int r = 0; r < region && z; r++) z = z->rudder;
+  if (!z || !z->done) return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "sizing chart: region %d was not sized", region + 1);
+  size_t longest = 0;
+  for (int k = 0; k < z->nproblems; k++)
+    if (strlen(z->problem[k].label) + 40 > longest) longest = strlen(z->problem[k].label) + 40;
+  double legw = 44 + 7.0 * (double)longest;
+  hq_plot *p = hq_plot_alloc(legw > 320 ? 760 + (int)(legw - 320) : 760, 480);
+  if (!p) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  const char *what = z->naxes == 2 ? "outer wing (pitch and roll)" : "rudder (yaw)";
+  char title[200], label[200];
+  snprintf(title, sizeof title, "Pareto front of area against worst-case margin: %s", what);
+  hq_status st = hq_plot_set_title(p, title);
+  if (!st) st = hq_plot_set_labels(p, "worst-case margin [%]", "area, both sides [m^2]");
+  if (!st) st = hq_plot_set_id(p, z->naxes == 2 ? "pareto-wing" : "pareto-rudder");
+  hq_plot_set_xrange(p, 0, NAN);
+  hq_plot_set_yrange(p, 0, NAN);
+  /* the least area for a margin: a step up at each point's margin (lines first: colour k for problem k) */
+  double x[2 * HQ_STUDY_SIZING_MAX_PARETO], y[2 * HQ_STUDY_SIZING_MAX_PARETO];
+  for (int k = 0; !st && k < z->nproblems; k++) {
+    const hq_study_sizing_problem *P = &z->problem[k];
+    for (int i = 0; i < P->npareto; i++) {
+      x[2 * i] = i ? 100 * P->pareto[i - 1].margin : 0, y[2 * i] = P->pareto[i].area;
+      x[2 * i + 1] = 100 * P->pareto[i].margin, y[2 * i + 1] = P->pareto[i].area;
+    }
+    snprintf(label, sizeof label, "%s: least area for a margin (front)", P->label);
+    /* a problem without a front still takes its line's colour, so the markers below match */
+    if (P->npareto) st = hq_plot_line(p, label, x, y, 2 * P->npareto);
+    else st = hq_plot_line(p, NULL, x, y, 0);
+  }
+  for (int k = 0; !st && k < z->nproblems; k++) {
+    const hq_study_sizing_problem *P = &z->problem[k];
+    double mx, my;
+    if (P->optimal_found) {
+      mx = 100 * P->optimal.margin, my = P->optimal.area;
+      snprintf(label, sizeof label, "%s: optimal layout", P->label);
+      st = hq_plot_scatter_color(p, label, &mx, &my, 1, HQ_MARK_CIRCLE, k);
+    }
+    if (!st && P->sequential_found) {
+      mx = 100 * P->sequential.margin, my = P->sequential.area;
+      snprintf(label, sizeof label, "%s: sequential layout (method)", P->label);
+      st = hq_plot_scatter_color(p, label, &mx, &my, 1, HQ_MARK_SQUARE, k);
+    }
   }
   return finish(p, st, f, d);
 }

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The sizing report (hqkit/study/sizing.h): sizing.md (per region, the wing's and the rudder's:
  * the layouts per dataset and for both, optimal and the method's sequential side by side, the
- * cases with their needs), sizing.csv (one row per surface of each layout) and sizing.json (stable
- * keys, analyses/README.md). */
+ * Pareto front of area against margin, the cases with their needs), sizing.csv (one row per surface
+ * of each layout, the front's points as layouts "pareto 1", ...) and sizing.json (stable keys,
+ * analyses/README.md). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -26,20 +27,57 @@ static void case_name(const hq_analysis *a, const hq_study *s, int search, char 
            a->model->mass_cases[p->mass_case].name, a->model->datasets[p->dataset].name);
 }
 
+/* "24.72 to 32.00 m, x/c 0.75, elevon; ..." */
+static void surfaces_md(FILE *f, const hq_study_sizing *z, const hq_sizing_layout *l)
+{
+  for (int k = 0; k < l->nsurf; k++) {
+    const hq_sizing_surface *u = &l->surf[k];
+    fprintf(f, "%s%.2f to %.2f m, x/c %.2f, %s", k ? "; " : "", z->y[u->s0], z->y[u->s1 + 1],
+            z->region->xhinge[u->hinge], function_name(z, u->axes));
+  }
+}
+
 static void layout_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq_study_sizing *z,
                       const hq_study_sizing_problem *P, const char *what, int found, int proven,
                       const hq_sizing_layout *l)
 {
   fprintf(f, "| %s | %s | ", P->label, what);
   if (!found) { fprintf(f, "no layout | - | - | - |\n"); return; }
-  for (int k = 0; k < l->nsurf; k++) {
-    const hq_sizing_surface *u = &l->surf[k];
-    fprintf(f, "%s%.2f to %.2f m, x/c %.2f, %s", k ? "; " : "", z->y[u->s0], z->y[u->s1 + 1],
-            z->region->xhinge[u->hinge], function_name(z, u->axes));
-  }
+  surfaces_md(f, z, l);
   char cn[400] = "-";
   if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
   fprintf(f, " | %.3f%s | %.1f %% | %s |\n", l->area, proven ? "" : " (best found, not proven least)", 100 * l->margin, cn);
+}
+
+/* The Pareto front of each problem: a row per point, least area first. */
+static void pareto_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq_study_sizing *z)
+{
+  int points = 0;
+  for (int p = 0; p < z->nproblems; p++) points += z->problem[p].npareto;
+  fprintf(f, "Pareto front of area against worst-case margin: each point is the least area with which every case is "
+             "met with at least its margin, the margins rising (the exact search repeated just above each point's "
+             "margin; hqkit/sizing.h)");
+  if (points) fprintf(f, "; chart: sizing-pareto-%s.svg (in manoeuvres.html)", z->naxes == 2 ? "wing" : "rudder");
+  fprintf(f, ".\n\n| cases | point | area, both sides (m^2) | worst margin | surfaces (per side, m along the surface) | "
+             "critical case |\n|---|---|---|---|---|---|\n");
+  for (int p = 0; p < z->nproblems; p++) {
+    const hq_study_sizing_problem *P = &z->problem[p];
+    if (!P->npareto) fprintf(f, "| %s | - | no layout | - | - | - |\n", P->label);
+    for (int i = 0; i < P->npareto; i++) {
+      const hq_sizing_layout *l = &P->pareto[i];
+      char cn[400] = "-";
+      if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
+      fprintf(f, "| %s | %d | %.3f | %.2f %% | ", P->label, i + 1, l->area, 100 * l->margin);
+      surfaces_md(f, z, l);
+      fprintf(f, " | %s |\n", cn);
+    }
+  }
+  for (int p = 0, first = 1; p < z->nproblems; p++)
+    if (!z->problem[p].pareto_complete && z->problem[p].ncases) {
+      fprintf(f, "%s- %s: the front is not complete (a search stopped at `max_nodes`, or more than %d points).\n",
+              first ? "\n" : "", z->problem[p].label, HQ_STUDY_SIZING_MAX_PARETO);
+      first = 0;
+    }
 }
 
 /* One region's layouts, notes and cases. */
@@ -86,6 +124,8 @@ static void region_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
               P->nunsized == 1 ? "" : "es", cn, s->searches[P->first_unsized].result.reason);
     }
   }
+  fprintf(f, "\n");
+  pareto_md(f, a, s, z);
   if (z->naxes == 2)
     fprintf(f, "\n| case | pitch need (Cm) | roll need (Cl) | within (deg) | alpha (deg) | Mach | calibration |\n"
                "|---|---|---|---|---|---|---|\n");
@@ -144,6 +184,11 @@ hq_status hq_report_write_sizing_csv(FILE *f, const hq_report *rep)
       const hq_study_sizing_problem *P = &z->problem[p];
       layout_csv(f, z, P, "optimal", P->optimal_found, P->optimal_complete, &P->optimal);
       layout_csv(f, z, P, "sequential", P->sequential_found, 1, &P->sequential);
+      for (int i = 0; i < P->npareto; i++) {
+        char what[32];
+        snprintf(what, sizeof what, "pareto %d", i + 1);
+        layout_csv(f, z, P, what, 1, P->pareto_complete, &P->pareto[i]);
+      }
     }
   return ferror(f) ? HQ_EIO : HQ_OK;
 }
@@ -197,6 +242,11 @@ static void region_json(hq_json *j, const hq_analysis *a, const hq_study *s, con
     hq_json_key(j, "beyond_region"); hq_json_int(j, P->nunmet);
     hq_json_key(j, "optimal"); layout_json(j, a, s, z, P, P->optimal_found, P->optimal_complete, &P->optimal);
     hq_json_key(j, "sequential"); layout_json(j, a, s, z, P, P->sequential_found, 1, &P->sequential);
+    hq_json_key(j, "pareto_complete"); hq_json_bool(j, P->pareto_complete);
+    hq_json_key(j, "pareto");
+    hq_json_begin_array(j);
+    for (int i = 0; i < P->npareto; i++) layout_json(j, a, s, z, P, 1, P->pareto_complete, &P->pareto[i]);
+    hq_json_end_array(j);
     hq_json_end_object(j);
   }
   hq_json_end_array(j);

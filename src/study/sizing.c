@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Sizing as a step of a study (hqkit/study/sizing.h): the searches' needs as cases, the region's
- * candidates from the lattice at them, the optimal and the method's sequential layouts per
- * dataset and for both at once. */
+ * candidates from the lattice at them, the optimal and the method's sequential layouts and the
+ * Pareto front of area against margin per dataset and for both at once. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,6 +124,7 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
     hq_study_sizing_problem *P = &z->problem[p];
     snprintf(P->label, sizeof P->label, "%s", p < a->ndatasets ? a->model->datasets[a->datasets[p]].name : "both datasets");
     P->first_unsized = P->unmet_case = P->unmet_axis = -1;
+    P->pareto_complete = 1;   /* no cases: an empty front, complete */
   }
   hq_status st = collect_cases(a, s, z, d);
   if (st) return st;
@@ -209,6 +210,12 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
     hq_sizing_stats stats;
     if ((st = hq_sizing_optimal(&prob, &o, &P->optimal, &stats, d))) break;
     P->optimal_found = stats.found, P->optimal_complete = stats.complete, P->nodes = stats.nodes;
+    if (!(P->pareto = malloc(HQ_STUDY_SIZING_MAX_PARETO * sizeof *P->pareto))) {
+      st = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
+      break;
+    }
+    if ((st = hq_sizing_pareto(&prob, &o, HQ_STUDY_SIZING_MAX_PARETO, P->pareto, &P->npareto, &stats, d))) break;
+    P->pareto_complete = stats.complete;
     if (naxes == 1) rudder_sequential(&prob, &P->sequential, &P->sequential_found);
     else if ((st = hq_sizing_sequential(&prob, cfg->aileron_travel, &P->sequential, &P->sequential_found, d))) break;
   }
@@ -237,6 +244,6 @@ void hq_study_sizing_free(hq_study_sizing *z)
   free(z->cases);
   free(z->area);
   free(z->power);
-  for (int p = 0; p < z->nproblems; p++) free(z->problem[p].cases);
+  for (int p = 0; p < z->nproblems; p++) free(z->problem[p].cases), free(z->problem[p].pareto);
   free(z);
 }

@@ -31,11 +31,11 @@ add_test(NAME test_manoeuvres_threads_same_bytes
   COMMAND sh -c "\"$1\" run tests/study/data/manoeuvres_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/manoeuvres_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in manoeuvres.md manoeuvres.html manoeuvres.csv manoeuvres.json authority.csv needs.csv hq-levels.json; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done && n=$(ls \"$2/t1\" | grep -c '^sizing-run-.*svg$') && test $n -eq 2 && for f in \"$2\"/t1/*.svg; do cmp \"$f\" \"$2/t2/$(basename \"$f\")\" || exit 1; done"
           sh $<TARGET_FILE:hqkit> ${HQ_MAN_OUT}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# Sizing as a study step: its cases and layouts by a route of the test's own; its files the same
-# bytes on one thread and two.
+# Sizing as a study step: its cases and layouts by a route of the test's own; its files, the Pareto
+# fronts' charts and the HTML they are in the same bytes on one thread and two.
 hq_test(test_study_sizing SOURCES test_study_sizing.c LIBS hq_study)
 set(HQ_SIZING_OUT ${CMAKE_CURRENT_BINARY_DIR}/sizing-small)
 add_test(NAME test_sizing_threads_same_bytes
-  COMMAND sh -c "\"$1\" run tests/study/data/sizing_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/sizing_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in sizing.md sizing.csv sizing.json; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done"
+  COMMAND sh -c "\"$1\" run tests/study/data/sizing_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/sizing_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in sizing.md sizing.csv sizing.json manoeuvres.html sizing-pareto-wing.svg sizing-pareto-rudder.svg; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done"
           sh $<TARGET_FILE:hqkit> ${HQ_SIZING_OUT}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

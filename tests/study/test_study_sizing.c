@@ -7,7 +7,9 @@
  * Every layout found meets every case by a route written here: each surface as one region of the
  * lattice over its own span (not the sum of the study's parts) at the case's alpha and Mach, times
  * the dataset's calibration, the shared travel split over the linear programme's vertices; and
- * the optimal layout is never larger than the sequential one. The winglet's rudder region, from
+ * the optimal layout is never larger than the sequential one; the Pareto front of area against
+ * margin rises from the optimal area, neither layout beyond it, its last layout meeting every case
+ * with its margin by that route. The winglet's rudder region, from
  * the one-engine-out case's rudder searches, likewise, its whole-span power at x/c 0.5 the
  * lattice's own rudder derivative. A region too small for some cases names them and sets them
  * aside. */
@@ -122,6 +124,37 @@ int main(void)
         }
         CHECK(meets(l->nsurf, (const double(*)[2])pw, axes, k->need, k->limit));
       }
+    }
+    /* the Pareto front: complete, least area first with the margin rising, starting at the optimal
+     * area; neither the optimal nor the sequential layout beyond it (the front's least area for
+     * their margin no larger than theirs); its last layout meets every case within its limit less
+     * its margin by the test's route */
+    CHECK(P->npareto >= 2 && P->pareto_complete);
+    if (P->npareto < 1) continue;
+    CHECK_REL(P->pareto[0].area, P->optimal.area, 1e-12, 0);
+    CHECK(P->pareto[0].margin >= P->optimal.margin - 1e-9);
+    for (int i = 1; i < P->npareto; i++)
+      CHECK(P->pareto[i].area > P->pareto[i - 1].area && P->pareto[i].margin > P->pareto[i - 1].margin);
+    for (int which = 0; which < 2; which++) {
+      const hq_sizing_layout *l = which ? &P->sequential : &P->optimal;
+      int i = 0;
+      while (i < P->npareto && P->pareto[i].margin < l->margin - 1e-9) i++;
+      CHECK(i < P->npareto && P->pareto[i].area <= l->area * (1 + 1e-12));
+    }
+    const hq_sizing_layout *last = &P->pareto[P->npareto - 1];
+    printf("%s: Pareto front of %d points, %.4f m^2 at margin %.4f to %.4f m^2 at %.4f\n", P->label, P->npareto,
+           P->pareto[0].area, P->pareto[0].margin, last->area, last->margin);
+    for (int j = 0; j < P->ncases; j++) {
+      const hq_study_sizing_case *k = &z->cases[P->cases[j]];
+      double pw[HQ_SIZING_MAX_SURFACES][2];
+      unsigned axes[HQ_SIZING_MAX_SURFACES];
+      for (int u = 0; u < last->nsurf; u++) {
+        surface_power(g, z->y[last->surf[u].s0], z->y[last->surf[u].s1 + 1], a->sizing.wing.xhinge[last->surf[u].hinge],
+                      k->alpha, k->mach, pw[u]);
+        pw[u][0] *= k->factor, pw[u][1] *= k->factor;
+        axes[u] = last->surf[u].axes;
+      }
+      CHECK(meets(last->nsurf, (const double(*)[2])pw, axes, k->need, k->limit * (1 - last->margin + 1e-9)));
     }
   }
   /* the rudder: yaw cases from the rudder's searches; each layout meets them by the test's route

@@ -14,7 +14,8 @@
  * reference point, times the dataset's calibration table at the case. The winglet's rudder region
  * (`rudder:`) is sized the same way for yaw, from the searches of the yaw control, with the
  * method's rule as the sequential layout: the whole span, the hinge of least area that meets every
- * case (spec/method.md section 8: "span fixed, hinge line varied"). */
+ * case (spec/method.md section 8: "span fixed, hinge line varied"). Each problem also has the
+ * Pareto front of area against worst-case margin. */
 #ifndef HQKIT_STUDY_SIZING_H
 #define HQKIT_STUDY_SIZING_H
 
@@ -24,6 +25,8 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+#define HQ_STUDY_SIZING_MAX_PARETO 256
 
 typedef struct {
   int search;                  /* the study's search it comes from */
@@ -47,6 +50,10 @@ typedef struct {
   int optimal_found, optimal_complete, sequential_found;
   long nodes;
   hq_sizing_layout optimal, sequential;
+  int npareto;                 /* the Pareto front of area against worst-case margin (hq_sizing_pareto),
+                                  least area first */
+  int pareto_complete;         /* 0: a search stopped at max_nodes, or more than HQ_STUDY_SIZING_MAX_PARETO points */
+  hq_sizing_layout *pareto;     /* [npareto] (room for HQ_STUDY_SIZING_MAX_PARETO) */
   int nunmet;                  /* cases beyond the whole region (every part at its best hinge), set aside:
                                   the layouts meet the others */
   int unmet_case, unmet_axis;  /* the first of them (index into cases) and its axis, or -1 */
