@@ -59,6 +59,11 @@ typedef struct {
   double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
   int sign;                   /* +1 or -1: the loop's sign as given; 0: found from the model at alloc */
+  int per_effect;             /* bank and sideslip loops: kp and kd are the acceleration the loop acts on
+                                 (roll, or minus yaw) per unit error and per unit rate, 1/s^2 and 1/s: the
+                                 input moved is that over the input's effect at the operating point, as the
+                                 pitch loops' always are (one setting serves every condition); 0: kp and kd
+                                 are input per error and per rate (the method's) */
   double heading_gain;        /* bank loops: rad of bank per rad of heading error from the start's
                                  heading (a steady heading); 0: none */
   hq_sim_input change;        /* a change of the reference (step, ramp, ..., or a table whose
@@ -77,8 +82,16 @@ typedef struct {
  * load factor or a pitch rate. */
 typedef struct {
   double kp_bank, kd_bank, kp_sideslip, kd_sideslip;
+  int bank_per_effect, sideslip_per_effect; /* the loop's gains are per its input's effect (hq_pilot_loop
+                                 per_effect: kp 1/s^2, kd 1/s); 0 in the method's */
 } hq_pilot_gains;
 extern const hq_pilot_gains hq_pilot_method_gains;
+
+/* A bank or sideslip gain as text with its unit: kp (rate 0) as input angle per angle of error
+ * ("5000 deg/rad", *per_effect 0) or as acceleration per error ("9 1/s^2", *per_effect 1); kd
+ * (rate 1) per angular rate ("1000 deg*s/rad") or "4 1/s". *si in SI. A bare number, another
+ * dimension, a negative or non-finite value: HQ_EINPUT with the reason in err. */
+hq_status hq_pilot_gain_parse(const char *text, int rate, double *si, int *per_effect, char *err, size_t errlen);
 
 /* The gains hq_pilot_add_loop gives a loop holding v (ki is 0 but for pitch rate and load factor). */
 void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd, double *ki);
@@ -133,6 +146,9 @@ typedef struct {
                                  error (1/s) and per its rate (rad/rad), flown through the load-factor loop
                                  with kp_pitch and ki_pitch */
   double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
+  double ki_speed;            /* its integral, 1/m (throttle per m/s of speed error per s), in the manoeuvres
+                                 that require a constant speed (the coordinated turn); the steady ones hold
+                                 the speed proportionally */
   double kp_pitch, ki_pitch;  /* pitch-rate and load-factor loops (pitch input), rad/(rad/s) and rad/rad */
   double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */
   int sign[HQ_PILOT_NVARIABLES]; /* each loop's sign as given (0: found from the model; the authority
@@ -144,7 +160,7 @@ typedef struct {
 } hq_manoeuvre_settings;
 
 /* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop
- * for path, speed and pitch rate; heading gain 2; dt 0.01 s; settle 60 s. */
+ * for path, speed and pitch rate; ki_speed 0.02 1/m; heading gain 2; dt 0.01 s; settle 60 s. */
 void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s);
 
 typedef struct {

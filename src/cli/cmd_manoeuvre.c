@@ -29,7 +29,11 @@ static const char *help =
   "  --kp-bank G --kd-bank G --kp-sideslip G --kd-sideslip G   loop gains with their units, input\n"
   "                      angle per angle of error (the method's 5000deg/rad) and per its rate (the\n"
   "                      method's 1000deg*s/rad for the bank, 5000deg*s/rad for the sideslip); a bare\n"
-  "                      number is refused (the method's gains mix deg and rad); not negative\n"
+  "                      number is refused (the method's gains mix deg and rad); not negative. Or,\n"
+  "                      by their unit, per the input's effect: the roll (bank) or yaw (sideslip)\n"
+  "                      acceleration per error and per its rate, e.g. --kp-bank '9 1/s^2' --kd-bank '4 1/s'\n"
+  "                      (the input moved is that over the input's effect at the trim, as in pitch);\n"
+  "                      a loop's two gains in the same form\n"
   "  --kp-pitch G --ki-pitch G   the pull-up family's pitch-rate and load-factor loops, pitch\n"
   "                      acceleration per unit error (default '6 1/s' and '4 1/s^2'; the input moved is\n"
   "                      that acceleration over the input's effect at the trim)\n"
@@ -65,6 +69,7 @@ typedef struct {
   int json, list;
   hq_sim_units units;
   hq_manoeuvre_settings set;
+  int form[4];                /* kp, kd bank, kp, kd sideslip: 0 not given, 1 the method's form, 2 per effect */
   hq_cli_point_opts po;
 } manoeuvre_args;
 
@@ -117,15 +122,30 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
     int r = hq_cli_point_opt("manoeuvre", argc, argv, &i, &c->po);
     if (r < 0) return HQ_EUSAGE;
     if (r) continue;
+    /* the bank and sideslip gains: the method's form or per the input's effect, by their unit */
+    struct { const char *opt; int rate; double *dst; int *form; } lg[] = {
+      {"--kp-bank", 0, &c->set.gains.kp_bank, &c->form[0]}, {"--kd-bank", 1, &c->set.gains.kd_bank, &c->form[1]},
+      {"--kp-sideslip", 0, &c->set.gains.kp_sideslip, &c->form[2]},
+      {"--kd-sideslip", 1, &c->set.gains.kd_sideslip, &c->form[3]},
+    };
+    int done = 0;
+    for (size_t k = 0; k < sizeof lg / sizeof lg[0] && !done; k++)
+      if (strcmp(a, lg[k].opt) == 0) {
+        char err[300];
+        const char *example = lg[k].rate ? "1000deg*s/rad" : "5000deg/rad";
+        if (!v) return hq_cli_usage_error("manoeuvre", "%s needs a gain with its unit, e.g. %s %s", a, a, example);
+        if (hq_pilot_gain_parse(v, lg[k].rate, lg[k].dst, lg[k].form, err, sizeof err))
+          return hq_cli_usage_error("manoeuvre", "%s %s: %s; %s takes a gain with its unit, e.g. %s %s (or, per the "
+                                    "input's effect, %s)", a, v, err, a, a, example, lg[k].rate ? "'4 1/s'" : "'9 1/s^2'");
+        *lg[k].form += 1; /* 1: the method's form given, 2: per the effect */
+        i++;
+        done = 1;
+      }
+    if (done) continue;
     struct { const char *opt; hq_dim dim; double *dst; const char *example; } g[] = {
-      {"--kp-bank", HQ_DIM_NONE, &c->set.gains.kp_bank, "5000deg/rad"},
-      {"--kd-bank", HQ_DIM_TIME, &c->set.gains.kd_bank, "1000deg*s/rad"},
-      {"--kp-sideslip", HQ_DIM_NONE, &c->set.gains.kp_sideslip, "5000deg/rad"},
-      {"--kd-sideslip", HQ_DIM_TIME, &c->set.gains.kd_sideslip, "5000deg*s/rad"},
       {"--kp-pitch", HQ_DIM_FREQUENCY, &c->set.kp_pitch, "6 1/s"},
       {"--ki-pitch", ((hq_dim){0, 0, -2, 0, 0}), &c->set.ki_pitch, "4 1/s^2"},
     };
-    int done = 0;
     for (size_t k = 0; k < sizeof g / sizeof g[0] && !done; k++)
       if (strcmp(a, g[k].opt) == 0) {
         if (gain(a, v, g[k].dim, g[k].example, g[k].dst)) return HQ_EUSAGE;
@@ -197,6 +217,15 @@ static int parse(int argc, char **argv, manoeuvre_args *c)
                                                       "(hqkit manoeuvre --list names them)");
   if (!hq_manoeuvre_find(c->name))
     return hq_cli_usage_error("manoeuvre", "no manoeuvre '%s' (hqkit manoeuvre --list names them)", c->name);
+  static const char *const loop[2] = {"bank", "sideslip"};
+  int *per_effect[2] = {&c->set.gains.bank_per_effect, &c->set.gains.sideslip_per_effect};
+  for (int k = 0; k < 2; k++) { /* a loop's two gains in one form (an absent one is the method's) */
+    int fp = c->form[2 * k] ? c->form[2 * k] : 1, fd = c->form[2 * k + 1] ? c->form[2 * k + 1] : 1;
+    if (fp != fd)
+      return hq_cli_usage_error("manoeuvre", "--kp-%s and --kd-%s: both as input per error (deg/rad, deg*s/rad) or both "
+                                "per the input's effect (1/s^2, 1/s)", loop[k], loop[k]);
+    *per_effect[k] = fp == 2;
+  }
   if (!(c->set.settle > 0)) return hq_cli_usage_error("manoeuvre", "--settle must be positive");
   if (!(c->set.dt > 0)) return hq_cli_usage_error("manoeuvre", "--dt must be positive");
   if (!(c->set.heading_gain >= 0)) return hq_cli_usage_error("manoeuvre", "--heading-gain must not be negative");

@@ -41,6 +41,7 @@ void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s)
   double ki, kd;
   hq_pilot_default_gains(HQ_PILOT_FLIGHT_PATH, &s->kp_path, &s->kd_path, &ki);
   hq_pilot_default_gains(HQ_PILOT_AIRSPEED, &s->kp_speed, &s->kd_speed, &ki);
+  s->ki_speed = 0.02; /* the Flying-V's turn at M 0.4: 2 % of the speed held, the throttle's 0.5 found in ~10 s */
   hq_pilot_default_gains(HQ_PILOT_PITCH_RATE, &s->kp_pitch, &kd, &s->ki_pitch);
   s->heading_gain = 2.0;
   s->dt = 0.01;
@@ -180,8 +181,10 @@ hq_status hq_manoeuvre_add_loop(const hq_manoeuvre_setup *c, hq_pilot_variable v
   hq_pilot_loop *l = &p->loop[p->nloops - 1];
   l->sign = (unsigned)v < HQ_PILOT_NVARIABLES ? s->sign[v] : 0;
   switch (v) {
-  case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank; break;
-  case HQ_PILOT_SIDESLIP: l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip; break;
+  case HQ_PILOT_BANK: l->kp = s->gains.kp_bank, l->kd = s->gains.kd_bank, l->per_effect = s->gains.bank_per_effect; break;
+  case HQ_PILOT_SIDESLIP:
+    l->kp = s->gains.kp_sideslip, l->kd = s->gains.kd_sideslip, l->per_effect = s->gains.sideslip_per_effect;
+    break;
   case HQ_PILOT_FLIGHT_PATH:
     l->kp = s->kp_path, l->kd = s->kd_path, l->kp_inner = s->kp_pitch, l->ki_inner = s->ki_pitch;
     break;

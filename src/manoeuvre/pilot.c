@@ -12,7 +12,7 @@
 #define DEG (M_PI / 180.0)
 
 /* spec/method.md section 5: errors in rad, commands in deg */
-const hq_pilot_gains hq_pilot_method_gains = {5000 * DEG, 1000 * DEG, 5000 * DEG, 5000 * DEG};
+const hq_pilot_gains hq_pilot_method_gains = {5000 * DEG, 1000 * DEG, 5000 * DEG, 5000 * DEG, 0, 0};
 static const double default_tau_d = 0.05; /* s: a tenth of the Dutch roll's period at its fastest */
 /* pitch-rate loops, pitch acceleration per unit error: 1/s per rad/s and 1/s^2 per rad (the input
  * moved by the acceleration over the input's effect at the operating point, so one setting
@@ -33,7 +33,8 @@ struct hq_pilot {
   int state[HQ_PILOT_MAX_LOOPS];  /* index of the loop's filter state, or -1 */
   int integral[HQ_PILOT_MAX_LOOPS]; /* index of the loop's integrated error, or -1 */
   int w_state[HQ_PILOT_MAX_LOOPS]; /* load factor: the filter of the body velocity w, or -1 */
-  double per_acc[HQ_PILOT_MAX_LOOPS]; /* pitch loops: input per unit of pitch acceleration (1 otherwise) */
+  double per_acc[HQ_PILOT_MAX_LOOPS]; /* pitch loops and loops per_effect: input per unit of the acceleration the
+                                         loop acts on (1 otherwise) */
   double range[HQ_PILOT_MAX_LOOPS][2]; /* the input's min and max, SI */
   int heading_state[HQ_PILOT_MAX_LOOPS]; /* the heading held (a constant state), or -1 */
   int nstates;
@@ -163,7 +164,13 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
     p->sign[k] = l->sign;
     p->per_acc[k] = 1;
     int pitch = l->holds == HQ_PILOT_PITCH_RATE || l->holds == HQ_PILOT_LOAD_FACTOR || l->holds == HQ_PILOT_FLIGHT_PATH;
-    if (l->sign && !pitch) continue;
+    if (l->per_effect && l->holds != HQ_PILOT_BANK && l->holds != HQ_PILOT_SIDESLIP) {
+      hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d (%s): gains per the input's effect are for bank and sideslip "
+                  "loops (the pitch loops' always are)", k + 1, variable_names[l->holds]);
+      goto fail;
+    }
+    int norm = pitch || l->per_effect; /* gains in the acceleration the loop acts on */
+    if (l->sign && !norm) continue;
     /* the effect: a central difference of one degree (or 1 % of the input's range) about u0 */
     double h = fmin(1 * DEG, 0.01 * (in->max - in->min)), u[HQ_AC_MAX_INPUTS], ap, am;
     memcpy(u, u0, (size_t)ac->nu * sizeof *u);
@@ -175,7 +182,7 @@ hq_pilot *hq_pilot_alloc(const hq_aircraft *ac, const hq_pilot_settings *set, co
       hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "pilot loop %d: the model cannot be evaluated about the operating point", k + 1);
       goto fail;
     }
-    if (pitch) /* gains in pitch acceleration; an input without effect (a control at zero authority) is not moved */
+    if (norm) /* gains in acceleration; an input without effect (a control at zero authority) is not moved */
       p->per_acc[k] = ap != am ? 2 * h / fabs(ap - am) : 0;
     if (l->sign) continue;
     if (!(ap != am)) {

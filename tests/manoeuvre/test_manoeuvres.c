@@ -157,7 +157,12 @@ static void test_coordinated_turn(const hq_manoeuvre_setup *c)
   CHECK(r.met && r.nchecks == 4);
   const hq_manoeuvre_check *b = find_check(&r, "bank in 40-45 deg");
   if (b) CHECK_ABS(b->value, 42.5 * DEG, 0.5 * DEG);   /* the pilot's bank reference */
-  CHECK(r.run.stop == HQ_SIM_COMPLETED && fabs(last(h, "time") - 16) < 1e-9);
+  /* rolled in at 5 deg/s from t = 1 s (8.5 s from wings level), 5 s to settle, the 10 s held */
+  CHECK(r.run.stop == HQ_SIM_COMPLETED && fabs(last(h, "time") - 24.5) < 1e-9);
+  const hq_manoeuvre_check *g = find_check(&r, "flight path in 0-5 deg");
+  if (g) CHECK_ABS(g->value, 1 * DEG, 0.1 * DEG);      /* held at 1 deg, the band's lower part */
+  const hq_manoeuvre_check *v = find_check(&r, "speed constant");
+  if (v) CHECK(fabs(v->value - c->x0[HQ_X_VT]) < 0.005 * c->x0[HQ_X_VT]); /* the speed's integral */
   hq_sim_history_free(h);
 }
 

@@ -2,7 +2,8 @@
 /* The offline pilot on the F-16 (models/f16): a bank change followed; the sideslip loop's
  * settled error as its law predicts, with RK4 and RKF45; by an independent route, a steady-
  * heading sideslip flown to a steady state has the deflections of the static sideslip trim at
- * that state; a climb followed at held speed; the law by hand; bad settings refused. */
+ * that state; a climb followed at held speed; the law by hand; bank gains per the aileron's effect
+ * the same run as the input gains they stand for; the gains' text forms; bad settings refused. */
 #include <gsl/gsl_errno.h>
 
 #include "check.h"
@@ -277,6 +278,80 @@ static void test_bad_settings(const hq_aircraft *ac, const hq_trim_result *r0)
   hq_sim_free(s);
 }
 
+/* Bank gains per the aileron's effect (per_effect: roll acceleration per error, 1/s^2 and 1/s)
+ * fly the run of the input gains kp / L_da and kd / L_da, L_da the roll acceleration per rad of
+ * aileron at the trim found here by hand (a central difference of 1 deg, the actuators settled). */
+static void test_per_effect(const hq_aircraft *ac, const hq_trim_result *r0)
+{
+  hq_diag d;
+  int ia = hq_model_input(ac->model, "aileron");
+  double u[HQ_AC_MAX_INPUTS], x[HQ_AC_MAX_STATES], xd[HQ_AC_MAX_STATES], pdot[2];
+  for (int s = 0; s < 2; s++) {
+    memcpy(u, r0->u, sizeof u);
+    memcpy(x, r0->x, sizeof x);
+    u[ia] += (s ? -1 : 1) * DEG;
+    hq_control_settle(ac, u, x);
+    CHECK(hq_dynamics_eval(ac, x, u, xd, NULL) == HQ_OK);
+    pdot[s] = xd[HQ_X_P];
+  }
+  double L = fabs(pdot[0] - pdot[1]) / (2 * DEG), kp = 9, kd = 4; /* 1/s^2 per rad of input */
+  hq_sim_history *h[2] = {NULL, NULL};
+  for (int k = 0; k < 2; k++) {
+    hq_pilot_settings set;
+    hq_pilot_settings_init(&set);
+    CHECK(hq_pilot_add_loop(&set, HQ_PILOT_BANK, "aileron", 0, &d) == HQ_OK);
+    set.loop[0].change = (hq_sim_input){.shape = HQ_SIM_RAMP, .start = 1, .amplitude = 30 * DEG, .width = 3};
+    set.loop[0].per_effect = k == 0;
+    set.loop[0].kp = k == 0 ? kp : kp / L;
+    set.loop[0].kd = k == 0 ? kd : kd / L;
+    hq_pilot *p = hq_pilot_alloc(ac, &set, r0->x, r0->u, &d);
+    CHECK(p != NULL);
+    if (!p) continue;
+    hq_sim_result res;
+    h[k] = fly(ac, p, r0, HQ_SIM_RK4, 10, &res);
+    hq_pilot_free(p);
+  }
+  if (h[0] && h[1]) {
+    int c = hq_sim_history_column(h[0], "aileron_input");
+    double worst = 0;
+    for (size_t i = 0; i < h[0]->n && i < h[1]->n; i++)
+      worst = fmax(worst, fabs(hq_sim_history_col(h[0], c)[i] - hq_sim_history_col(h[1], c)[i]));
+    printf("per effect: L_da %.3f 1/s^2 per rad; bank at 10 s %.3f deg; largest aileron difference %.3g deg\n", L,
+           last(h[0], "phi") / DEG, worst / DEG);
+    CHECK(h[0]->n == h[1]->n);
+    CHECK(worst < 1e-6 * DEG);   /* the same law up to the difference's rounding */
+    CHECK_ABS(last(h[0], "phi"), 30 * DEG, 0.5 * DEG);
+  }
+  hq_sim_history_free(h[0]);
+  hq_sim_history_free(h[1]);
+  /* a flight-path loop's gains are always per its effect: the flag is refused there */
+  hq_pilot_settings set;
+  hq_pilot_settings_init(&set);
+  CHECK(hq_pilot_add_loop(&set, HQ_PILOT_FLIGHT_PATH, "elevator", 0, &d) == HQ_OK);
+  set.loop[0].per_effect = 1;
+  hq_pilot *p = hq_pilot_alloc(ac, &set, r0->x, r0->u, &d);
+  CHECK(p == NULL && d.status == HQ_EUSAGE && strstr(d.message, "bank and sideslip"));
+  hq_pilot_free(p);
+}
+
+/* The two text forms of a bank or sideslip gain, told apart by the unit. */
+static void test_gain_text(void)
+{
+  double v;
+  int pe = -1;
+  char err[200];
+  CHECK(hq_pilot_gain_parse("5000 deg/rad", 0, &v, &pe, err, sizeof err) == HQ_OK && pe == 0);
+  CHECK_ABS(v, 5000 * DEG, 1e-12);
+  CHECK(hq_pilot_gain_parse("9 1/s^2", 0, &v, &pe, err, sizeof err) == HQ_OK && pe == 1 && v == 9);
+  CHECK(hq_pilot_gain_parse("1000 deg*s/rad", 1, &v, &pe, err, sizeof err) == HQ_OK && pe == 0);
+  CHECK_ABS(v, 1000 * DEG, 1e-12);
+  CHECK(hq_pilot_gain_parse("4 1/s", 1, &v, &pe, err, sizeof err) == HQ_OK && pe == 1 && v == 4);
+  CHECK(hq_pilot_gain_parse("5000", 0, &v, &pe, err, sizeof err) == HQ_EINPUT && strstr(err, "missing unit"));
+  CHECK(hq_pilot_gain_parse("4 1/s", 0, &v, &pe, err, sizeof err) == HQ_EINPUT);   /* a kd's form for a kp */
+  CHECK(hq_pilot_gain_parse("9 1/s^2", 1, &v, &pe, err, sizeof err) == HQ_EINPUT);
+  CHECK(hq_pilot_gain_parse("-9 1/s^2", 0, &v, &pe, err, sizeof err) == HQ_EINPUT && strstr(err, "negative"));
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -293,7 +368,9 @@ int main(void)
     test_flight_path_change(&ac, &r0);
     test_law_by_hand(m, &ac, &r0);
     test_bad_settings(&ac, &r0);
+    test_per_effect(&ac, &r0);
   }
+  test_gain_text();
   hq_model_free(m);
   CHECK_DONE();
 }
