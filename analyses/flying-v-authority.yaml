@@ -29,7 +29,15 @@
 #   method) at MTOW: the M 0.30 MTOW sea-level condition with the take-off flap (elevator).
 #   V_stall is the lowest speed at which the configuration still trims (hq_manoeuvre_target).
 #   coordinated-turn, the layout's verification ("sizes: all"), is flown but not searched: it checks
-#   a layout, it sizes no one surface.
+#   a layout, it sizes no one surface. It flies its own bank and sideslip gains, per the inputs'
+#   effect (roll acceleration 9 1/s^2 per rad of bank error and 4 1/s per rad/s, yaw 4 1/s^2 and
+#   4 1/s for the sideslip: a bank loop of about 3 rad/s): with the method's gains the bank loop
+#   closed around the elevons' actuators (second order at 63 rad/s, 55 deg/s) limit-cycles
+#   between the stops once the bank is reached (the aileron and the rudder swing +-25 deg through
+#   the 10 s, the bank over 45 deg, the sideslip beyond 1 deg at every condition; with ideal
+#   actuators the same gains hold the turn with 2 deg of aileron), and the elevons' travel the
+#   swings take is the pitch's. The sizing manoeuvres keep the method's gains: their roll at full
+#   aileron is what they measure.
 # - Controls are the pilot inputs: elevator (the elevators and the elevons' symmetric part: the
 #   method's "elevator plus elevon"), aileron (the elevons' antisymmetric part), rudder (both
 #   winglet rudders). Their derivatives are reported on their own axes (Cm_de, Cl_da, Cn_dr).
@@ -84,7 +92,7 @@ manoeuvres:
   - {name: one-engine-inoperative, authority: [rudder, aileron]}
   - {name: one-engine-inoperative-crosswind, authority: [rudder, aileron]}
   - {name: bank-to-bank, authority: [aileron]}
-  - coordinated-turn
+  - {name: coordinated-turn, gains: {kp_bank: 9 1/s^2, kd_bank: 4 1/s, kp_sideslip: 4 1/s^2, kd_sideslip: 4 1/s}}
 conditions:
   - {name: M 0.20 MLW flap 40 deg, mach: 0.2, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}
   - {name: M 0.25 MLW flap 40 deg, mach: 0.25, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}

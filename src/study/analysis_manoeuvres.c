@@ -46,26 +46,68 @@ static hq_status read_gain(const hq_yread *r, hq_ynode *m, const char *key, hq_d
   return HQ_OK;
 }
 
-static hq_status read_gains(const hq_yread *r, hq_ynode *n, hq_manoeuvre_settings *s)
+/* A bank or sideslip gain in either form (hq_pilot_gain_parse), its form in *form (1 the method's, 2 per
+ * the input's effect; untouched when absent). */
+static hq_status read_loop_gain(const hq_yread *r, hq_ynode *m, const char *key, int rate, double *v, int *form)
 {
-  hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, "manoeuvre_settings: gains");
+  hq_ynode *n = hq_ynode_get(m, key);
+  if (!n) return HQ_OK;
+  hq_status st = hq_yread_scalar(r, n, key);
   if (st) return st;
-  const hq_dim per_speed = {-1, 0, 1, 0, 0}, per_accel = {-1, 0, 2, 0, 0};
-  if ((st = read_gain(r, n, "kp_bank", HQ_DIM_NONE, "5000 deg/rad", &s->gains.kp_bank)) ||
-      (st = read_gain(r, n, "kd_bank", HQ_DIM_TIME, "1000 deg*s/rad", &s->gains.kd_bank)) ||
-      (st = read_gain(r, n, "kp_sideslip", HQ_DIM_NONE, "5000 deg/rad", &s->gains.kp_sideslip)) ||
-      (st = read_gain(r, n, "kd_sideslip", HQ_DIM_TIME, "5000 deg*s/rad", &s->gains.kd_sideslip)) ||
+  char err[300];
+  int pe;
+  if (hq_pilot_gain_parse(n->text, rate, v, &pe, err, sizeof err)) {
+    if (strcmp(err, "missing unit") == 0) snprintf(err, sizeof err, "a gain needs its unit");
+    else if (!strstr(err, "negative")) { /* not a gain of either form: the method's form's complaint, at the unit */
+      hq_status q = hq_yread_quantity(r, n, rate ? HQ_DIM_TIME : HQ_DIM_NONE, v);
+      if (q) return q;
+    }
+    return hq_ynode_error(r->doc, n, r->d, "%s: %s (a gain with its unit, e.g. %s, or per the input's effect %s)", key, err,
+                          rate ? "1000 deg*s/rad" : "5000 deg/rad", rate ? "4 1/s" : "9 1/s^2");
+  }
+  *form = pe ? 2 : 1;
+  return HQ_OK;
+}
+
+/* `gains:` of manoeuvre_settings, or of one manoeuvre (what, for the messages) over s. */
+static hq_status read_gains(const hq_yread *r, hq_ynode *n, const char *what, hq_manoeuvre_settings *s)
+{
+  char ctx[96];
+  snprintf(ctx, sizeof ctx, "%s: gains", what);
+  hq_status st = hq_yread_expect(r, n, HQ_YNODE_MAPPING, ctx);
+  if (st) return st;
+  const hq_dim per_speed = {-1, 0, 1, 0, 0}, per_accel = {-1, 0, 2, 0, 0}, per_length = {-1, 0, 0, 0, 0};
+  int form[4] = {0, 0, 0, 0};
+  if ((st = read_loop_gain(r, n, "kp_bank", 0, &s->gains.kp_bank, &form[0])) ||
+      (st = read_loop_gain(r, n, "kd_bank", 1, &s->gains.kd_bank, &form[1])) ||
+      (st = read_loop_gain(r, n, "kp_sideslip", 0, &s->gains.kp_sideslip, &form[2])) ||
+      (st = read_loop_gain(r, n, "kd_sideslip", 1, &s->gains.kd_sideslip, &form[3])) ||
       (st = read_gain(r, n, "kp_path", HQ_DIM_FREQUENCY, "2 1/s", &s->kp_path)) ||
       (st = read_gain(r, n, "kd_path", HQ_DIM_NONE, "0.5 deg/deg", &s->kd_path)) ||
       (st = read_gain(r, n, "kp_speed", per_speed, "0.1 s/m", &s->kp_speed)) ||
       (st = read_gain(r, n, "kd_speed", per_accel, "0.2 s^2/m", &s->kd_speed)) ||
+      (st = read_gain(r, n, "ki_speed", per_length, "0.02 1/m", &s->ki_speed)) ||
       (st = read_gain(r, n, "kp_pitch", HQ_DIM_FREQUENCY, "6 1/s", &s->kp_pitch)) ||
       (st = read_gain(r, n, "ki_pitch", ((hq_dim){0, 0, -2, 0, 0}), "4 1/s^2", &s->ki_pitch)) ||
       (st = read_gain(r, n, "heading", HQ_DIM_NONE, "2 deg/deg", &s->heading_gain)))
     return st;
+  /* a loop's kp and kd in one form; one given alone takes the other's from what it is over */
+  static const char *const loop[2] = {"bank", "sideslip"};
+  int *per_effect[2] = {&s->gains.bank_per_effect, &s->gains.sideslip_per_effect};
+  for (int k = 0; k < 2; k++) {
+    int f0 = *per_effect[k] ? 2 : 1, fp = form[2 * k] ? form[2 * k] : f0, fd = form[2 * k + 1] ? form[2 * k + 1] : f0;
+    if (fp != fd) {
+      char key[16];
+      snprintf(key, sizeof key, "k%c_%s", form[2 * k] ? 'p' : 'd', loop[k]);
+      return hq_ynode_error(r->doc, hq_ynode_get(n, key), r->d, "%s: kp_%s and kd_%s in one form: both the input per error "
+                            "(deg/rad, deg*s/rad) or both per the input's effect (1/s^2, 1/s)%s", key, loop[k], loop[k],
+                            form[2 * k] && form[2 * k + 1] ? "" : "; give both");
+    }
+    *per_effect[k] = fp == 2;
+  }
   static const char *const keys[] = {"kp_bank", "kd_bank", "kp_sideslip", "kd_sideslip", "kp_path", "kd_path",
-                                     "kp_speed", "kd_speed", "kp_pitch", "ki_pitch", "heading", NULL};
-  return hq_ynode_check_keys(r->doc, n, "manoeuvre_settings: gains", keys, r->d);
+                                     "kp_speed", "kd_speed", "ki_speed", "kp_pitch", "ki_pitch", "heading", NULL};
+  return hq_ynode_check_keys(r->doc, n, ctx, keys, r->d);
 }
 
 static hq_status read_authority_options(const hq_yread *r, hq_ynode *n, hq_authority_options *o)
@@ -95,7 +137,7 @@ static hq_status read_settings(const hq_yread *r, hq_analysis *a, hq_ynode *n)
   if (st) return st;
   hq_ynode *x;
   if ((x = hq_ynode_get(n, "inputs")) && (st = read_inputs(r, m, x, s))) return st;
-  if ((x = hq_ynode_get(n, "gains")) && (st = read_gains(r, x, s))) return st;
+  if ((x = hq_ynode_get(n, "gains")) && (st = read_gains(r, x, "manoeuvre_settings", s))) return st;
   if ((x = hq_ynode_get(n, "authority")) && (st = read_authority_options(r, x, &a->authority))) return st;
   if ((x = hq_ynode_get(n, "dt"))) {
     if ((st = hq_yread_quantity(r, x, HQ_DIM_TIME, &s->dt))) return st;
@@ -172,6 +214,7 @@ static hq_status read_entry(const hq_yread *r, const hq_analysis *a, const hq_ai
 {
   hq_status st;
   memset(e, 0, sizeof *e);
+  e->settings = a->manoeuvre_settings;
   e->line = n->line;
   e->column = n->column;
   hq_ynode *nm = n;
@@ -185,7 +228,13 @@ static hq_status read_entry(const hq_yread *r, const hq_analysis *a, const hq_ai
   hq_ynode *x;
   if ((x = hq_ynode_get(n, "authority")) && (st = read_controls(r, ac, x, e))) return st;
   if ((x = hq_ynode_get(n, "conditions")) && (st = read_conditions(r, a, x, e))) return st;
-  static const char *const keys[] = {"name", "authority", "conditions", NULL};
+  if ((x = hq_ynode_get(n, "gains"))) { /* this manoeuvre's pilot, over the study's */
+    char what[80];
+    snprintf(what, sizeof what, "manoeuvre %s", e->type->name);
+    if ((st = read_gains(r, x, what, &e->settings))) return st;
+    e->own_gains = 1;
+  }
+  static const char *const keys[] = {"name", "authority", "conditions", "gains", NULL};
   return hq_ynode_check_keys(r->doc, n, "manoeuvre", keys, r->d);
 }
 

@@ -114,7 +114,7 @@ hq_status hq_study_cell_run(const hq_analysis *a, const hq_study *s, hq_study_ce
   c->alpha = tr->x[HQ_X_ALPHA];
   c->cas = hq_manoeuvre_cas(tr->x);
   c->mach = tr->out.air.mach;
-  hq_manoeuvre_setup ms = {&ac, tr->x, tr->u, &a->manoeuvre_settings};
+  hq_manoeuvre_setup ms = {&ac, tr->x, tr->u, &a->manoeuvres[c->manoeuvre].settings};
   st = hq_manoeuvre_fly(T, &ms, &c->result, NULL, &sub);
   free(tr);
   if (st == HQ_EUSAGE) { /* settings this aircraft cannot fly here (an input it lacks, no crosswind below 30 kt) */
@@ -140,7 +140,7 @@ hq_status hq_study_search_run(const hq_analysis *a, const hq_study *s, hq_study_
   hq_diag sub;
   hq_diag_clear(&sub);
   /* from the point's own target: the search finds the manoeuvre's (hq_manoeuvre_target) itself */
-  st = hq_authority_search(e->type, &ac, &tp, &a->manoeuvre_settings, e->control[q->control], &a->authority, &q->result,
+  st = hq_authority_search(e->type, &ac, &tp, &e->settings, e->control[q->control], &a->authority, &q->result,
                            &sub);
   if (st == HQ_ENUMERIC) { /* no target: the stall speed it is a multiple of was not found */
     snprintf(q->message, sizeof q->message, "no trim target for %s here: %.560s", e->type->name, sub.message);

@@ -141,7 +141,7 @@ hq_status hq_study_sizing_run_fly(const hq_analysis *a, const hq_study *s, hq_st
   for (int i = 0; !st && i < r->neffectors; i++) st = hq_aircraft_set_effectiveness(&ac, r->effector[i], r->k, d);
   if (st) return st;
   /* the search's own run: the same trim (anew from the automatic guess) and the loop signs it used */
-  hq_manoeuvre_settings set = a->manoeuvre_settings;
+  hq_manoeuvre_settings set = a->manoeuvres[c->manoeuvre].settings;
   for (int k = 0; k < r->at_k.nloops; k++)
     if (!set.sign[r->at_k.loop_holds[k]]) set.sign[r->at_k.loop_holds[k]] = r->at_k.loop_sign[k];
   hq_trim_problem *tr = hq_trim_alloc(&ac, &t, d);

@@ -40,6 +40,19 @@ static void write_intro(FILE *f, const hq_analysis *a, const hq_study *s, int ht
            st->gains.kp_sideslip * DEG, st->gains.kd_sideslip * DEG, st->kp_path, st->kd_path, st->kp_speed, st->kd_speed,
            st->heading_gain, st->dt, st->settle, st->failed_engine + 1, a->authority.tol, a->authority.k_max);
   hq_report_paragraph(f, html, text);
+  for (int m = 0; m < a->nmanoeuvres; m++) { /* the manoeuvres with their own bank and sideslip gains */
+    const hq_analysis_manoeuvre *e = &a->manoeuvres[m];
+    if (!e->own_gains) continue;
+    const hq_pilot_gains *g = &e->settings.gains;
+    double kb = g->bank_per_effect ? 1 : DEG, ks = g->sideslip_per_effect ? 1 : DEG;
+    snprintf(text, sizeof text, "%s flies its own gains: bank loop %.4g %s and %.4g %s, sideslip loop %.4g %s and %.4g %s%s.",
+             e->type->name, g->kp_bank * kb, g->bank_per_effect ? "1/s^2" : "deg/rad", g->kd_bank * kb,
+             g->bank_per_effect ? "1/s" : "deg*s/rad", g->kp_sideslip * ks, g->sideslip_per_effect ? "1/s^2" : "deg/rad",
+             g->kd_sideslip * ks, g->sideslip_per_effect ? "1/s" : "deg*s/rad",
+             g->bank_per_effect || g->sideslip_per_effect ? " (per the input's effect: the roll or yaw acceleration per "
+             "error and per rate, the input moved being that over the input's effect at the trim)" : "");
+    hq_report_paragraph(f, html, text);
+  }
 }
 
 static void write_manoeuvre_list(FILE *f, const hq_analysis *a, int html)

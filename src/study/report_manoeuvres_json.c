@@ -17,6 +17,29 @@ static void point_keys(hq_json *j, const hq_analysis *a, const hq_analysis_point
   hq_json_key(j, "dataset"); hq_json_string(j, m->datasets[p->dataset].name);
 }
 
+/* The pilot's gains: the bank and sideslip loops' in their form (the method's deg per rad of error, or
+ * per the input's effect, 1/s^2 and 1/s). */
+static void gains_json(hq_json *j, const hq_manoeuvre_settings *s)
+{
+  const hq_pilot_gains *g = &s->gains;
+  double kb = g->bank_per_effect ? 1 : HQ_REPORT_DEG, ks = g->sideslip_per_effect ? 1 : HQ_REPORT_DEG;
+  hq_json_key(j, "gains");
+  hq_json_begin_object(j);
+  hq_json_key(j, "kp_bank"); hq_json_quantity(j, g->kp_bank * kb, g->bank_per_effect ? "1/s^2" : "deg/rad");
+  hq_json_key(j, "kd_bank"); hq_json_quantity(j, g->kd_bank * kb, g->bank_per_effect ? "1/s" : "deg*s/rad");
+  hq_json_key(j, "kp_sideslip"); hq_json_quantity(j, g->kp_sideslip * ks, g->sideslip_per_effect ? "1/s^2" : "deg/rad");
+  hq_json_key(j, "kd_sideslip"); hq_json_quantity(j, g->kd_sideslip * ks, g->sideslip_per_effect ? "1/s" : "deg*s/rad");
+  hq_json_key(j, "kp_path"); hq_json_quantity(j, s->kp_path, "1/s");
+  hq_json_key(j, "kd_path"); hq_json_quantity(j, s->kd_path, "rad/rad");
+  hq_json_key(j, "kp_speed"); hq_json_quantity(j, s->kp_speed, "s/m");
+  hq_json_key(j, "kd_speed"); hq_json_quantity(j, s->kd_speed, "s^2/m");
+  hq_json_key(j, "ki_speed"); hq_json_quantity(j, s->ki_speed, "1/m");
+  hq_json_key(j, "kp_pitch"); hq_json_quantity(j, s->kp_pitch, "1/s");
+  hq_json_key(j, "ki_pitch"); hq_json_quantity(j, s->ki_pitch, "1/s^2");
+  hq_json_key(j, "heading"); hq_json_quantity(j, s->heading_gain, "rad/rad");
+  hq_json_end_object(j);
+}
+
 static void settings_json(hq_json *j, const hq_analysis *a)
 {
   const hq_manoeuvre_settings *s = &a->manoeuvre_settings;
@@ -29,20 +52,7 @@ static void settings_json(hq_json *j, const hq_analysis *a)
   hq_json_key(j, "pitch"); hq_json_string(j, s->pitch);
   hq_json_key(j, "thrust"); hq_json_string(j, s->thrust);
   hq_json_end_object(j);
-  hq_json_key(j, "gains");
-  hq_json_begin_object(j);
-  hq_json_key(j, "kp_bank"); hq_json_quantity(j, s->gains.kp_bank * HQ_REPORT_DEG, "deg/rad");
-  hq_json_key(j, "kd_bank"); hq_json_quantity(j, s->gains.kd_bank * HQ_REPORT_DEG, "deg*s/rad");
-  hq_json_key(j, "kp_sideslip"); hq_json_quantity(j, s->gains.kp_sideslip * HQ_REPORT_DEG, "deg/rad");
-  hq_json_key(j, "kd_sideslip"); hq_json_quantity(j, s->gains.kd_sideslip * HQ_REPORT_DEG, "deg*s/rad");
-  hq_json_key(j, "kp_path"); hq_json_quantity(j, s->kp_path, "1/s");
-  hq_json_key(j, "kd_path"); hq_json_quantity(j, s->kd_path, "rad/rad");
-  hq_json_key(j, "kp_speed"); hq_json_quantity(j, s->kp_speed, "s/m");
-  hq_json_key(j, "kd_speed"); hq_json_quantity(j, s->kd_speed, "s^2/m");
-  hq_json_key(j, "kp_pitch"); hq_json_quantity(j, s->kp_pitch, "1/s");
-  hq_json_key(j, "ki_pitch"); hq_json_quantity(j, s->ki_pitch, "1/s^2");
-  hq_json_key(j, "heading"); hq_json_quantity(j, s->heading_gain, "rad/rad");
-  hq_json_end_object(j);
+  gains_json(j, s);
   hq_json_key(j, "dt"); hq_json_quantity(j, s->dt, "s");
   hq_json_key(j, "settle"); hq_json_quantity(j, s->settle, "s");
   hq_json_key(j, "failed_engine"); hq_json_int(j, s->failed_engine + 1);
@@ -77,6 +87,7 @@ static void manoeuvres_json(hq_json *j, const hq_analysis *a)
       if (on) hq_json_string(j, a->conditions[c].label);
     }
     hq_json_end_array(j);
+    if (e->own_gains) gains_json(j, &e->settings); /* its own pilot gains, over the settings' */
     hq_json_end_object(j);
   }
   hq_json_end_array(j);

@@ -31,6 +31,7 @@ expect 4 "" -- "$hq" linearize $F16 --tas 502ft/s --format csv --output /nonexis
 expect 2 "analysis_bad/unknown_key.yaml:9:3: error: unknown key 'colour'" -- "$hq" run tests/study/data/analysis_bad/unknown_key.yaml
 expect 4 "cannot open" -- "$hq" run "$tmp/none.yaml"
 expect 2 "manoeuvre_gain_unit.yaml:10:20: error: kp_bank: a gain needs its unit" -- "$hq" run tests/study/data/analysis_bad/manoeuvre_gain_unit.yaml
+expect 2 "manoeuvre_gain_forms.yaml:9:43: error: kp_bank: kp_bank and kd_bank in one form" -- "$hq" run tests/study/data/analysis_bad/manoeuvre_gain_forms.yaml
 expect 2 "manoeuvre_unknown.yaml:8:27: error: manoeuvres: no manoeuvre 'barrel-roll'" -- "$hq" run tests/study/data/analysis_bad/manoeuvre_unknown.yaml
 expect 1 "--threads takes" -- "$hq" run analyses/f16-envelope.yaml --threads 0
 expect 4 "" -- "$hq" regress "$tmp/none.json" "$tmp/none2.json"

@@ -97,6 +97,11 @@ int main(void)
   bad("sizing_rudder_span.yaml", HQ_EINPUT, 15, 20, "is not within the surface 'Winglet'");
   bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
   bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
+  /* a bank or sideslip loop's two gains in one form, the method's or per the input's effect */
+  bad("manoeuvre_gain_forms.yaml", HQ_EINPUT, 9, 43, "kp_bank and kd_bank in one form");
+  bad("manoeuvre_gain_alone.yaml", HQ_EINPUT, 9, 51, "give both");
+  bad("manoeuvre_own_gain_key.yaml", HQ_EINPUT, 9, 38, "unknown key 'kp_roll' in manoeuvre coordinated-turn: gains");
+  bad("manoeuvre_ki_speed.yaml", HQ_EINPUT, 10, 21, "ki_speed: a gain must not be negative");
   bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");
   bad("manoeuvre_settings_key.yaml", HQ_EINPUT, 9, 22, "unknown key 'step'");
   bad("manoeuvre_condition.yaml", HQ_EINPUT, 9, 39, "no condition 'b'");
@@ -111,6 +116,15 @@ int main(void)
   CHECK(a->nconditions == 8 && n == 16 && a->nmanoeuvres == 11 && a->manoeuvres[3].nconditions == 1);
   CHECK_STR(p[0].id, "M 0.20 MLW flap 40 deg MLW_forw0 vlm");
   CHECK(fabs(a->manoeuvre_settings.gains.kp_bank - 5000 * M_PI / 180) < 1e-9 && a->manoeuvre_settings.settle == 60);
+  /* the sizing manoeuvres fly the method's gains; the coordinated turn its own, per the inputs' effect */
+  const hq_analysis_manoeuvre *b2b = &a->manoeuvres[9], *ct = &a->manoeuvres[10];
+  CHECK_STR(b2b->type->name, "bank-to-bank");
+  CHECK(!b2b->own_gains && !b2b->settings.gains.bank_per_effect &&
+        fabs(b2b->settings.gains.kd_bank - 1000 * M_PI / 180) < 1e-9);
+  CHECK_STR(ct->type->name, "coordinated-turn");
+  CHECK(ct->own_gains && ct->settings.gains.bank_per_effect && ct->settings.gains.sideslip_per_effect);
+  CHECK(ct->settings.gains.kp_bank == 9 && ct->settings.gains.kd_bank == 4 && ct->settings.gains.kp_sideslip == 4 &&
+        ct->settings.gains.kd_sideslip == 4 && ct->settings.settle == 60 && ct->settings.ki_speed == 0.02);
   free(p);
   hq_analysis_free(a);
   CHECK_DONE();

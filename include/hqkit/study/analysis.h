@@ -78,6 +78,8 @@ typedef struct {
   char control[HQ_ANALYSIS_MAX_CONTROLS][HQ_NAME_MAX];  /* an effector's or a pilot input's name */
   int nconditions;                /* 0: every condition of the study */
   int conditions[HQ_ANALYSIS_MAX_LIST];                 /* indices into the study's conditions */
+  int own_gains;                  /* it has its own `gains:` */
+  hq_manoeuvre_settings settings; /* what it is flown with: `manoeuvre_settings:` with its own `gains:` over them */
 } hq_analysis_manoeuvre;
 
 /* Control-surface sizing (`sizing:`): a region of the geometry's trailing edge cut into parts and
