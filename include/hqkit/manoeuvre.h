@@ -201,6 +201,8 @@ typedef struct {
   double max_deflection[HQ_AC_MAX_EFFECTORS]; /* rad: the deflection of largest magnitude (signed) */
   double max_rate[HQ_AC_MAX_EFFECTORS];       /* rad/s: the largest deflection rate's magnitude */
   double stop_margin[HQ_AC_MAX_EFFECTORS];    /* rad: the closest approach to either stop (0: on it) */
+  double on_stop[HQ_AC_MAX_EFFECTORS];        /* s each surface sat on a stop */
+  double on_stop_from[HQ_AC_MAX_EFFECTORS];   /* s: when it first did, or NAN */
   double saturated[HQ_PILOT_MAX_LOOPS];       /* s each loop's input sat at its range */
   double saturated_from[HQ_PILOT_MAX_LOOPS];  /* s: when it first did, or NAN */
   int nloops;
@@ -208,6 +210,10 @@ typedef struct {
   hq_pilot_variable loop_holds[HQ_PILOT_MAX_LOOPS];
   int loop_sign[HQ_PILOT_MAX_LOOPS];
   hq_sim_result run;          /* how the run ended (stop and reason); zero without a run */
+  char saturation[640];       /* what saturated, for people ("" when nothing did): each axis whose loop sat
+                                 at its input's range ("pitch (elevator) at its range from t = 9.80 s for
+                                 6.20 s"), then the surfaces on a stop with when and how long; a failed
+                                 check with this is a limit of the aircraft's authority, not of the pilot */
 } hq_manoeuvre_result;
 
 typedef struct hq_manoeuvre_type {
@@ -246,10 +252,19 @@ hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup 
                            hq_sim_history **hist, hq_diag *d);
 
 /* The result as a JSON object (keys: manoeuvre, requirement, source, sizes, met, first_failed
- * {check, time} or null, checks [{name, met, value, limit, margin, time}], surfaces [{name,
- * max_deflection, max_rate, stop_margin, limits}], loops [{input, saturated, saturated_from}],
- * run {stop, reason, time, evaluations}); angles in deg, NaN as null. */
+ * {check, time} or null, saturation (the text, null when nothing saturated), checks [{name, met,
+ * value, limit, margin, time}], surfaces [{name, max_deflection, max_rate, stop_margin, limits,
+ * on_stop, on_stop_from}], loops [{input, axis, saturated, saturated_from}], run {stop, reason,
+ * time, evaluations}); angles in deg, NaN as null. */
 void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircraft *ac, hq_json *j);
+
+/* The axis a loop holding v serves: "roll" (bank), "yaw" (sideslip), "thrust" (airspeed), "pitch". */
+const char *hq_manoeuvre_axis_name(hq_pilot_variable v);
+
+/* The axes whose loops sat at their input's range from time t or before ("pitch (elevator from
+ * t = 9.86 s), yaw (rudder from t = 1.50 s)"; "" when none): read with the first failed check's
+ * time, a failure that follows a saturation is the aircraft's authority, not the pilot's. */
+void hq_manoeuvre_saturated_before(const hq_manoeuvre_result *r, double t, char *buf, size_t n);
 
 /* For the types' checks: append a check (value and limit SI; met when margin >= 0). */
 void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,

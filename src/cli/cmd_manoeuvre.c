@@ -258,9 +258,14 @@ static void print_text(const hq_manoeuvre_result *r, const hq_aircraft *ac)
   const hq_model *m = ac->model;
   printf("%s: %s\n  requirement: %s\n  source: %s\n", r->type->name, r->met ? "MET" : "NOT MET", r->type->requirement,
          r->type->source);
-  if (r->first_failed >= 0)
-    printf("  first failed: %s at t = %.3f s\n", r->check[r->first_failed].name, r->check[r->first_failed].time);
+  if (r->first_failed >= 0) {
+    char sat[400];
+    hq_manoeuvre_saturated_before(r, r->check[r->first_failed].time, sat, sizeof sat);
+    printf("  first failed: %s at t = %.3f s%s%s\n", r->check[r->first_failed].name, r->check[r->first_failed].time,
+           sat[0] ? ", saturated before it: " : "", sat);
+  }
   if (r->run.stop != HQ_SIM_COMPLETED) printf("  the run %s\n", r->run.reason);
+  if (r->saturation[0]) printf("  saturated: %s\n", r->saturation);
   printf("  %-24s %12s %12s %12s  %s\n", "check", "value", "limit", "margin", "");
   for (int i = 0; i < r->nchecks; i++) {
     const hq_manoeuvre_check *c = &r->check[i];

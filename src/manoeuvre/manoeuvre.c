@@ -77,6 +77,9 @@ double hq_manoeuvre_cas(const double *x)
   return cas;
 }
 
+/* rad: a surface this close to a stop is on it (the actuator's own clamp leaves it there to rounding) */
+static const double on_stop_tol = 1e-6 * DEG;
+
 /* Largest deflection and rate of every surface, and its closest approach to its stops. A surface
  * on a stop is not a failure by itself: a roll at full aileron within its time is met inside the
  * limits; a steady manoeuvre a stop cannot hold fails its own checks. */
@@ -88,16 +91,65 @@ static void surface_extremes(const hq_aircraft *ac, const hq_sim_history *h, hq_
     const hq_effector *e = &m->effectors[k];
     const double *v = hq_manoeuvre_column(h, e->name);
     if (!v) continue;
-    double big = 0, rate = 0, room = INFINITY;
+    double big = 0, rate = 0, room = INFINITY, stop = 0, from = NAN;
     for (size_t i = 0; i < h->n; i++) {
       if (fabs(v[i]) > fabs(big)) big = v[i];
       if (i > 0 && t[i] > t[i - 1]) rate = fmax(rate, fabs(v[i] - v[i - 1]) / (t[i] - t[i - 1]));
-      room = fmin(room, fmin(e->max - v[i], v[i] - e->min));
+      double gap = fmin(e->max - v[i], v[i] - e->min);
+      room = fmin(room, gap);
+      if (gap < on_stop_tol) {
+        if (isnan(from)) from = t[i];
+        if (i > 0) stop += t[i] - t[i - 1];
+      }
     }
     r->max_deflection[k] = big;
     r->max_rate[k] = rate;
     r->stop_margin[k] = room;
+    r->on_stop[k] = stop;
+    r->on_stop_from[k] = from;
   }
+}
+
+const char *hq_manoeuvre_axis_name(hq_pilot_variable v)
+{
+  switch (v) {
+  case HQ_PILOT_BANK: return "roll";
+  case HQ_PILOT_SIDESLIP: return "yaw";
+  case HQ_PILOT_AIRSPEED: return "thrust";
+  default: return "pitch";
+  }
+}
+
+/* The saturation text (hq_manoeuvre_result.saturation): the loops at their input's range, then the
+ * surfaces on a stop, each with when it began and for how long. */
+static void saturation_text(const hq_aircraft *ac, hq_manoeuvre_result *r)
+{
+  char *b = r->saturation;
+  size_t n = sizeof r->saturation, k = 0;
+  b[0] = '\0';
+  for (int l = 0; l < r->nloops && k < n; l++)
+    if (r->saturated[l] > 0)
+      k += (size_t)snprintf(b + k, n - k, "%s%s (%s) at its range from t = %.2f s for %.2f s", k ? "; " : "",
+                            hq_manoeuvre_axis_name(r->loop_holds[l]), r->loop_input[l], r->saturated_from[l],
+                            r->saturated[l]);
+  int first = 1;
+  for (int e = 0; e < ac->model->neffectors && k < n; e++)
+    if (r->on_stop[e] > 0) {
+      k += (size_t)snprintf(b + k, n - k, "%s%s from t = %.2f s for %.2f s", first ? (k ? "; on a stop: " : "on a stop: ")
+                            : ", ", ac->model->effectors[e].name, r->on_stop_from[e], r->on_stop[e]);
+      first = 0;
+    }
+  if (k >= n && n > 4) memcpy(b + n - 4, "...", 4); /* cut: say so */
+}
+
+void hq_manoeuvre_saturated_before(const hq_manoeuvre_result *r, double t, char *buf, size_t n)
+{
+  size_t k = 0;
+  if (n) buf[0] = '\0';
+  for (int l = 0; l < r->nloops && k < n; l++)
+    if (r->saturated[l] > 0 && r->saturated_from[l] <= t + 1e-9)
+      k += (size_t)snprintf(buf + k, n - k, "%s%s (%s from t = %.2f s)", k ? ", " : "",
+                            hq_manoeuvre_axis_name(r->loop_holds[l]), r->loop_input[l], r->saturated_from[l]);
 }
 
 static void conclude(hq_manoeuvre_result *r)
@@ -158,7 +210,9 @@ hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup 
   }
   if (r->run.stop != HQ_SIM_COMPLETED) /* the run's end is the first failure; the history up to it stays */
     hq_manoeuvre_add_check(r, "run completed", "s", r->run.t, plan.t_end, r->run.t - plan.t_end, r->run.t);
+  for (int e = 0; e < HQ_AC_MAX_EFFECTORS; e++) r->on_stop_from[e] = NAN;
   surface_extremes(c->ac, h, r);
+  saturation_text(c->ac, r);
   T->check(c, &plan, h, r);
   conclude(r);
   s = HQ_OK;

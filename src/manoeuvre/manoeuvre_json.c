@@ -30,10 +30,18 @@ void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircr
     hq_json_begin_object_inline(j);
     hq_json_key(j, "check"); hq_json_string(j, r->check[r->first_failed].name);
     hq_json_key(j, "time"); hq_json_quantity(j, r->check[r->first_failed].time, "s");
+    char sat[400];
+    hq_manoeuvre_saturated_before(r, r->check[r->first_failed].time, sat, sizeof sat);
+    hq_json_key(j, "saturated_before");
+    if (sat[0]) hq_json_string(j, sat);
+    else hq_json_null(j);
     hq_json_end_object(j);
   } else {
     hq_json_null(j);
   }
+  hq_json_key(j, "saturation");
+  if (r->saturation[0]) hq_json_string(j, r->saturation);
+  else hq_json_null(j);
   hq_json_key(j, "checks");
   hq_json_begin_array(j);
   for (int i = 0; i < r->nchecks; i++) {
@@ -61,6 +69,8 @@ void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircr
     hq_json_quantity(j, m->effectors[k].min * DEG, "deg");
     hq_json_quantity(j, m->effectors[k].max * DEG, "deg");
     hq_json_end_array(j);
+    hq_json_key(j, "on_stop"); hq_json_quantity(j, r->on_stop[k], "s");
+    hq_json_key(j, "on_stop_from"); hq_json_quantity(j, r->on_stop_from[k], "s");
     hq_json_end_object(j);
   }
   hq_json_end_array(j);
@@ -69,6 +79,7 @@ void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircr
   for (int k = 0; k < r->nloops; k++) {
     hq_json_begin_object_inline(j);
     hq_json_key(j, "input"); hq_json_string(j, r->loop_input[k]);
+    hq_json_key(j, "axis"); hq_json_string(j, hq_manoeuvre_axis_name(r->loop_holds[k]));
     hq_json_key(j, "saturated"); hq_json_quantity(j, r->saturated[k], "s");
     hq_json_key(j, "saturated_from"); hq_json_quantity(j, r->saturated_from[k], "s");
     hq_json_end_object(j);

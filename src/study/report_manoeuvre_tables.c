@@ -135,10 +135,13 @@ static void write_verdicts(FILE *f, const hq_analysis *a, const hq_study *s, int
       hq_report_add(&w, "%s", r->met ? "met" : html ? "not met" : "**not met**");
       if (r->first_failed >= 0) {
         const hq_manoeuvre_check *k = &r->check[r->first_failed];
+        char sat[400];
+        hq_manoeuvre_saturated_before(r, k->time, sat, sizeof sat);
         if (r->run.stop != HQ_SIM_COMPLETED)
-          hq_report_add(&w, "%s (%.2f s): %.500s", k->name, k->time, r->run.reason);
+          hq_report_add(&w, "%s (%.2f s): %.300s%s%.300s", k->name, k->time, r->run.reason,
+                        sat[0] ? "; saturated before it: " : "", sat);
         else
-          hq_report_add(&w, "%s (%.2f s)", k->name, k->time);
+          hq_report_add(&w, "%s (%.2f s)%s%.400s", k->name, k->time, sat[0] ? "; saturated before it: " : "", sat);
       } else hq_report_add(&w, "-");
       int k = hq_report_deciding_check(r);
       if (k >= 0) {

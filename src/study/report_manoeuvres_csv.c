@@ -33,7 +33,7 @@ hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep)
   fprintf(f, "id,condition,mass case,cg [MAC],dataset,manoeuvre,verdict,first failed,first failed at [s],deciding check,"
              "margin,margin unit,TAS [m/s],CAS [m/s],Mach,alpha [deg],V_stall [m/s]");
   for (int e = 0; e < m->neffectors; e++) fprintf(f, ",%s max [deg],%s to stop [deg]", m->effectors[e].name, m->effectors[e].name);
-  fprintf(f, ",evaluations,reason\n");
+  fprintf(f, ",evaluations,reason,saturation\n");
   for (int i = 0; i < s->ncells; i++) {
     const hq_study_cell *c = &s->cells[i];
     const hq_manoeuvre_result *r = &c->result;
@@ -64,6 +64,8 @@ hq_status hq_report_write_manoeuvres_csv(FILE *f, const hq_report *rep)
     }
     fprintf(f, ",%d,", c->evaluations);
     hq_report_csv_quoted(f, c->flown ? r->run.reason : c->message);
+    fputc(',', f);
+    hq_report_csv_quoted(f, c->flown ? r->saturation : "");
     fputc('\n', f);
   }
   return HQ_OK;

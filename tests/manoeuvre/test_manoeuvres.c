@@ -142,6 +142,26 @@ static void test_bank_to_bank(const hq_manoeuvre_setup *c)
   CHECK(fabs(r.max_deflection[ea]) > 1 * DEG && r.max_rate[ea] > 0);
   printf("  aileron: largest %.2f deg, fastest %.1f deg/s; bank at the end %.3f deg\n", r.max_deflection[ea] / DEG,
          r.max_rate[ea] / DEG, last(h, "phi") / DEG);
+  /* the roll at full aileron input says so; the surface's time on a stop as the history has it (the
+   * F-16's aileron input at its range leaves the surface short of its stop) */
+  const double *t = hq_sim_history_col(h, hq_sim_history_column(h, "time"));
+  const double *a = hq_sim_history_col(h, hq_sim_history_column(h, "aileron"));
+  const hq_effector *e = &c->ac->model->effectors[ea];
+  double on = 0, from = NAN;
+  for (size_t i = 0; i < h->n; i++)
+    if (fmin(e->max - a[i], a[i] - e->min) < 1e-6 * DEG) {
+      if (isnan(from)) from = t[i];
+      if (i > 0) on += t[i] - t[i - 1];
+    }
+  printf("  aileron on a stop %.2f s from t = %.2f s; saturation: %s\n", r.on_stop[ea], r.on_stop_from[ea], r.saturation);
+  CHECK(r.on_stop[ea] == on && (r.on_stop_from[ea] == from || (isnan(from) && isnan(r.on_stop_from[ea]))));
+  CHECK(r.saturated[0] > 0.5 && strstr(r.saturation, "roll (aileron) at its range from t = ") &&
+        !strstr(r.saturation, "on a stop: ") == !(on > 0));
+  char sat[400];
+  hq_manoeuvre_saturated_before(&r, r.saturated_from[0], sat, sizeof sat);
+  CHECK(strncmp(sat, "roll (aileron from t = ", 23) == 0);
+  hq_manoeuvre_saturated_before(&r, r.saturated_from[0] - 0.01, sat, sizeof sat);
+  CHECK(!strstr(sat, "roll"));
   hq_sim_history_free(h);
 }
 
