@@ -59,6 +59,11 @@ typedef struct {
   double tau_d;               /* s, > 0: the rate's filter (not used for the bank) */
   double reference;           /* the value held from t = 0: rad, or m/s for the airspeed */
   int sign;                   /* +1 or -1: the loop's sign as given; 0: found from the model at alloc */
+  int per_effect;             /* bank and sideslip loops: kp and kd are the acceleration the loop acts on
+                                 (roll, or minus yaw) per unit error and per unit rate, 1/s^2 and 1/s: the
+                                 input moved is that over the input's effect at the operating point, as the
+                                 pitch loops' always are (one setting serves every condition); 0: kp and kd
+                                 are input per error and per rate (the method's) */
   double heading_gain;        /* bank loops: rad of bank per rad of heading error from the start's
                                  heading (a steady heading); 0: none */
   hq_sim_input change;        /* a change of the reference (step, ramp, ..., or a table whose
@@ -77,8 +82,16 @@ typedef struct {
  * load factor or a pitch rate. */
 typedef struct {
   double kp_bank, kd_bank, kp_sideslip, kd_sideslip;
+  int bank_per_effect, sideslip_per_effect; /* the loop's gains are per its input's effect (hq_pilot_loop
+                                 per_effect: kp 1/s^2, kd 1/s); 0 in the method's */
 } hq_pilot_gains;
 extern const hq_pilot_gains hq_pilot_method_gains;
+
+/* A bank or sideslip gain as text with its unit: kp (rate 0) as input angle per angle of error
+ * ("5000 deg/rad", *per_effect 0) or as acceleration per error ("9 1/s^2", *per_effect 1); kd
+ * (rate 1) per angular rate ("1000 deg*s/rad") or "4 1/s". *si in SI. A bare number, another
+ * dimension, a negative or non-finite value: HQ_EINPUT with the reason in err. */
+hq_status hq_pilot_gain_parse(const char *text, int rate, double *si, int *per_effect, char *err, size_t errlen);
 
 /* The gains hq_pilot_add_loop gives a loop holding v (ki is 0 but for pitch rate and load factor). */
 void hq_pilot_default_gains(hq_pilot_variable v, double *kp, double *kd, double *ki);
@@ -133,6 +146,9 @@ typedef struct {
                                  error (1/s) and per its rate (rad/rad), flown through the load-factor loop
                                  with kp_pitch and ki_pitch */
   double kp_speed, kd_speed;  /* airspeed loop (thrust input), 1/(m/s) and 1/(m/s^2) */
+  double ki_speed;            /* its integral, 1/m (throttle per m/s of speed error per s), in the manoeuvres
+                                 that require a constant speed (the coordinated turn); the steady ones hold
+                                 the speed proportionally */
   double kp_pitch, ki_pitch;  /* pitch-rate and load-factor loops (pitch input), rad/(rad/s) and rad/rad */
   double heading_gain;        /* rad of bank per rad of heading error in steady-heading runs */
   int sign[HQ_PILOT_NVARIABLES]; /* each loop's sign as given (0: found from the model; the authority
@@ -144,7 +160,7 @@ typedef struct {
 } hq_manoeuvre_settings;
 
 /* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop
- * for path, speed and pitch rate; heading gain 2; dt 0.01 s; settle 60 s. */
+ * for path, speed and pitch rate; ki_speed 0.02 1/m; heading gain 2; dt 0.01 s; settle 60 s. */
 void hq_manoeuvre_settings_default(hq_manoeuvre_settings *s);
 
 typedef struct {
@@ -185,6 +201,8 @@ typedef struct {
   double max_deflection[HQ_AC_MAX_EFFECTORS]; /* rad: the deflection of largest magnitude (signed) */
   double max_rate[HQ_AC_MAX_EFFECTORS];       /* rad/s: the largest deflection rate's magnitude */
   double stop_margin[HQ_AC_MAX_EFFECTORS];    /* rad: the closest approach to either stop (0: on it) */
+  double on_stop[HQ_AC_MAX_EFFECTORS];        /* s each surface sat on a stop */
+  double on_stop_from[HQ_AC_MAX_EFFECTORS];   /* s: when it first did, or NAN */
   double saturated[HQ_PILOT_MAX_LOOPS];       /* s each loop's input sat at its range */
   double saturated_from[HQ_PILOT_MAX_LOOPS];  /* s: when it first did, or NAN */
   int nloops;
@@ -192,6 +210,10 @@ typedef struct {
   hq_pilot_variable loop_holds[HQ_PILOT_MAX_LOOPS];
   int loop_sign[HQ_PILOT_MAX_LOOPS];
   hq_sim_result run;          /* how the run ended (stop and reason); zero without a run */
+  char saturation[640];       /* what saturated, for people ("" when nothing did): each axis whose loop sat
+                                 at its input's range ("pitch (elevator) at its range from t = 9.80 s for
+                                 6.20 s"), then the surfaces on a stop with when and how long; a failed
+                                 check with this is a limit of the aircraft's authority, not of the pilot */
 } hq_manoeuvre_result;
 
 typedef struct hq_manoeuvre_type {
@@ -230,10 +252,19 @@ hq_status hq_manoeuvre_fly(const hq_manoeuvre_type *T, const hq_manoeuvre_setup 
                            hq_sim_history **hist, hq_diag *d);
 
 /* The result as a JSON object (keys: manoeuvre, requirement, source, sizes, met, first_failed
- * {check, time} or null, checks [{name, met, value, limit, margin, time}], surfaces [{name,
- * max_deflection, max_rate, stop_margin, limits}], loops [{input, saturated, saturated_from}],
- * run {stop, reason, time, evaluations}); angles in deg, NaN as null. */
+ * {check, time} or null, saturation (the text, null when nothing saturated), checks [{name, met,
+ * value, limit, margin, time}], surfaces [{name, max_deflection, max_rate, stop_margin, limits,
+ * on_stop, on_stop_from}], loops [{input, axis, saturated, saturated_from}], run {stop, reason,
+ * time, evaluations}); angles in deg, NaN as null. */
 void hq_manoeuvre_result_write_json(const hq_manoeuvre_result *r, const hq_aircraft *ac, hq_json *j);
+
+/* The axis a loop holding v serves: "roll" (bank), "yaw" (sideslip), "thrust" (airspeed), "pitch". */
+const char *hq_manoeuvre_axis_name(hq_pilot_variable v);
+
+/* The axes whose loops sat at their input's range from time t or before ("pitch (elevator from
+ * t = 9.86 s), yaw (rudder from t = 1.50 s)"; "" when none): read with the first failed check's
+ * time, a failure that follows a saturation is the aircraft's authority, not the pilot's. */
+void hq_manoeuvre_saturated_before(const hq_manoeuvre_result *r, double t, char *buf, size_t n);
 
 /* For the types' checks: append a check (value and limit SI; met when margin >= 0). */
 void hq_manoeuvre_add_check(hq_manoeuvre_result *r, const char *name, const char *unit, double value, double limit,

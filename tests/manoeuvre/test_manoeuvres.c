@@ -142,6 +142,26 @@ static void test_bank_to_bank(const hq_manoeuvre_setup *c)
   CHECK(fabs(r.max_deflection[ea]) > 1 * DEG && r.max_rate[ea] > 0);
   printf("  aileron: largest %.2f deg, fastest %.1f deg/s; bank at the end %.3f deg\n", r.max_deflection[ea] / DEG,
          r.max_rate[ea] / DEG, last(h, "phi") / DEG);
+  /* the roll at full aileron input says so; the surface's time on a stop as the history has it (the
+   * F-16's aileron input at its range leaves the surface short of its stop) */
+  const double *t = hq_sim_history_col(h, hq_sim_history_column(h, "time"));
+  const double *a = hq_sim_history_col(h, hq_sim_history_column(h, "aileron"));
+  const hq_effector *e = &c->ac->model->effectors[ea];
+  double on = 0, from = NAN;
+  for (size_t i = 0; i < h->n; i++)
+    if (fmin(e->max - a[i], a[i] - e->min) < 1e-6 * DEG) {
+      if (isnan(from)) from = t[i];
+      if (i > 0) on += t[i] - t[i - 1];
+    }
+  printf("  aileron on a stop %.2f s from t = %.2f s; saturation: %s\n", r.on_stop[ea], r.on_stop_from[ea], r.saturation);
+  CHECK(r.on_stop[ea] == on && (r.on_stop_from[ea] == from || (isnan(from) && isnan(r.on_stop_from[ea]))));
+  CHECK(r.saturated[0] > 0.5 && strstr(r.saturation, "roll (aileron) at its range from t = ") &&
+        !strstr(r.saturation, "on a stop: ") == !(on > 0));
+  char sat[400];
+  hq_manoeuvre_saturated_before(&r, r.saturated_from[0], sat, sizeof sat);
+  CHECK(strncmp(sat, "roll (aileron from t = ", 23) == 0);
+  hq_manoeuvre_saturated_before(&r, r.saturated_from[0] - 0.01, sat, sizeof sat);
+  CHECK(!strstr(sat, "roll"));
   hq_sim_history_free(h);
 }
 
@@ -157,7 +177,12 @@ static void test_coordinated_turn(const hq_manoeuvre_setup *c)
   CHECK(r.met && r.nchecks == 4);
   const hq_manoeuvre_check *b = find_check(&r, "bank in 40-45 deg");
   if (b) CHECK_ABS(b->value, 42.5 * DEG, 0.5 * DEG);   /* the pilot's bank reference */
-  CHECK(r.run.stop == HQ_SIM_COMPLETED && fabs(last(h, "time") - 16) < 1e-9);
+  /* rolled in at 5 deg/s from t = 1 s (8.5 s from wings level), 5 s to settle, the 10 s held */
+  CHECK(r.run.stop == HQ_SIM_COMPLETED && fabs(last(h, "time") - 24.5) < 1e-9);
+  const hq_manoeuvre_check *g = find_check(&r, "flight path in 0-5 deg");
+  if (g) CHECK_ABS(g->value, 1 * DEG, 0.1 * DEG);      /* held at 1 deg, the band's lower part */
+  const hq_manoeuvre_check *v = find_check(&r, "speed constant");
+  if (v) CHECK(fabs(v->value - c->x0[HQ_X_VT]) < 0.005 * c->x0[HQ_X_VT]); /* the speed's integral */
   hq_sim_history_free(h);
 }
 
