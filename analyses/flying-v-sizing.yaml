@@ -45,7 +45,7 @@ manoeuvres:
   - {name: one-engine-inoperative, authority: [rudder, aileron]}
   - {name: one-engine-inoperative-crosswind, authority: [rudder, aileron]}
   - {name: bank-to-bank, authority: [aileron]}
-  - coordinated-turn
+  - {name: coordinated-turn, gains: {kp_bank: 9 1/s^2, kd_bank: 4 1/s, kp_sideslip: 4 1/s^2, kd_sideslip: 4 1/s}}
 conditions:
   - {name: M 0.20 MLW flap 40 deg, mach: 0.2, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}
   - {name: M 0.25 MLW flap 40 deg, mach: 0.25, altitude: 0 m, mass_case: MLW_forw0, category: C, config: {flap: 40 deg}}

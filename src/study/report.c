@@ -176,5 +176,7 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
   if (!st && s->sizing) st = write_one(dir, "sizing.json", hq_report_write_sizing_json, &rep, d);
   if (!st && s->verify) st = write_one(dir, "verification.md", hq_report_write_verify_markdown, &rep, d);
   if (!st && s->verify) st = write_one(dir, "verification.csv", hq_report_write_verify_csv, &rep, d);
+  if (!st && s->verify) st = write_one(dir, "layout-optimal.svg", hq_report_write_layout_optimal_svg, &rep, d);
+  if (!st && s->verify) st = write_one(dir, "layout-sequential.svg", hq_report_write_layout_sequential_svg, &rep, d);
   return st;
 }

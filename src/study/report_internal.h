@@ -97,7 +97,12 @@ hq_status hq_report_write_sizing_markdown(FILE *f, const hq_report *rep);
 hq_status hq_report_write_sizing_csv(FILE *f, const hq_report *rep);
 hq_status hq_report_write_sizing_json(FILE *f, const hq_report *rep);
 hq_status hq_report_write_manoeuvres_json(FILE *f, const hq_report *rep);
-/* The layouts re-flown (report_verify.c): verification.md, verification.csv. */
+/* "manoeuvre at condition, mass case (dataset)" of a search (report_sizing.c). */
+void hq_report_sizing_case_name(const hq_analysis *a, const hq_study *s, int search, char *out, size_t n);
+/* The layouts re-flown (report_verify.c): verification.md, verification.csv, and the plan view of
+ * each layout flown (layout-optimal.svg, layout-sequential.svg). */
+hq_status hq_report_write_layout_optimal_svg(FILE *f, const hq_report *rep);
+hq_status hq_report_write_layout_sequential_svg(FILE *f, const hq_report *rep);
 hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep);
 hq_status hq_report_write_verify_csv(FILE *f, const hq_report *rep);
 /* The body of manoeuvres.md / .html in either markup (report_manoeuvre_tables.c). */

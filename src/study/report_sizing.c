@@ -19,7 +19,7 @@ static const char *function_name(const hq_study_sizing *z, unsigned ax)
 }
 
 /* "manoeuvre at condition, mass case (dataset)" of a search */
-static void case_name(const hq_analysis *a, const hq_study *s, int search, char *out, size_t n)
+void hq_report_sizing_case_name(const hq_analysis *a, const hq_study *s, int search, char *out, size_t n)
 {
   const hq_study_cell *c = &s->cells[s->searches[search].cell];
   const hq_analysis_point *p = &s->points[c->point];
@@ -45,7 +45,7 @@ static void layout_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
   if (!found) { fprintf(f, "no layout | - | - | - |\n"); return; }
   surfaces_md(f, z, l);
   char cn[400] = "-";
-  if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
+  if (l->critical_case >= 0) hq_report_sizing_case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
   fprintf(f, " | %.3f%s | %.1f %% | %s |\n", l->area, proven ? "" : " (best found, not proven least)", 100 * l->margin, cn);
 }
 
@@ -66,7 +66,7 @@ static void pareto_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
     for (int i = 0; i < P->npareto; i++) {
       const hq_sizing_layout *l = &P->pareto[i];
       char cn[400] = "-";
-      if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
+      if (l->critical_case >= 0) hq_report_sizing_case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
       fprintf(f, "| %s | %d | %.3f | %.2f %% | ", P->label, i + 1, l->area, 100 * l->margin);
       surfaces_md(f, z, l);
       fprintf(f, " | %s |\n", cn);
@@ -113,13 +113,13 @@ static void region_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
       fprintf(f, "- %s: the optimal layout is %.1f %% smaller than the sequential one (%d cases).\n", P->label,
               100 * (1 - P->optimal.area / P->sequential.area), P->ncases);
     if (P->nunmet) {
-      case_name(a, s, z->cases[P->unmet_case].search, cn, sizeof cn);
+      hq_report_sizing_case_name(a, s, z->cases[P->unmet_case].search, cn, sizeof cn);
       fprintf(f, "- %s: no layout of this region meets %d case%s, set aside: the first, %s, needs more %s than "
                  "every part at its best hinge gives; the layouts above meet the other %d.\n", P->label, P->nunmet,
               P->nunmet == 1 ? "" : "s", cn, z->naxes == 1 ? "yaw" : P->unmet_axis == 0 ? "pitch" : "roll", P->ncases);
     }
     if (P->nunsized) {
-      case_name(a, s, P->first_unsized, cn, sizeof cn);
+      hq_report_sizing_case_name(a, s, P->first_unsized, cn, sizeof cn);
       fprintf(f, "- %s: %d search%s not met at any factor, left out (the first: %s: %s).\n", P->label, P->nunsized,
               P->nunsized == 1 ? "" : "es", cn, s->searches[P->first_unsized].result.reason);
     }
@@ -134,7 +134,7 @@ static void region_md(FILE *f, const hq_analysis *a, const hq_study *s, const hq
   for (int i = 0; i < z->ncases; i++) {
     const hq_study_sizing_case *k = &z->cases[i];
     char cn[400];
-    case_name(a, s, k->search, cn, sizeof cn);
+    hq_report_sizing_case_name(a, s, k->search, cn, sizeof cn);
     fprintf(f, "| %s | %.5f", cn, k->need[0]);
     if (z->naxes == 2) fprintf(f, " | %.5f", k->need[1]);
     fprintf(f, " | %.2f | %.2f | %.3f | %.3f |\n", k->limit * DEG, k->alpha * DEG, k->mach, k->factor);
@@ -203,7 +203,7 @@ static void layout_json(hq_json *j, const hq_analysis *a, const hq_study *s, con
     hq_json_key(j, "area"); hq_json_quantity(j, l->area, "m^2");
     hq_json_key(j, "margin"); hq_json_number(j, l->margin);
     char cn[400] = "";
-    if (l->critical_case >= 0) case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
+    if (l->critical_case >= 0) hq_report_sizing_case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
     hq_json_key(j, "critical_case"); hq_json_string(j, cn);
     hq_json_key(j, "surfaces");
     hq_json_begin_array(j);
@@ -255,7 +255,7 @@ static void region_json(hq_json *j, const hq_analysis *a, const hq_study *s, con
   for (int i = 0; z->done && i < z->ncases; i++) {
     const hq_study_sizing_case *k = &z->cases[i];
     char cn[400];
-    case_name(a, s, k->search, cn, sizeof cn);
+    hq_report_sizing_case_name(a, s, k->search, cn, sizeof cn);
     hq_json_begin_object_inline(j);
     hq_json_key(j, "case"); hq_json_string(j, cn);
     hq_json_key(j, z->naxes == 2 ? "pitch_need" : "yaw_need"); hq_json_number(j, k->need[0]);

@@ -25,7 +25,8 @@ static void verdict(const hq_study_verify_run *r, char *out, size_t n)
   if (!r->flown) { snprintf(out, n, "not flown: %.300s", r->message); return; }
   if (r->result.met) { snprintf(out, n, "met"); return; }
   const hq_manoeuvre_check *k = r->result.first_failed >= 0 ? &r->result.check[r->result.first_failed] : NULL;
-  if (k) snprintf(out, n, "not met: %s at %.2f s", k->name, k->time);
+  if (k) snprintf(out, n, "not met: %s at %.2f s (by %.3g %s)", k->name, k->time, -k->margin * hq_manoeuvre_check_scale(k),
+                  k->unit);
   else snprintf(out, n, "not met");
 }
 
@@ -46,13 +47,16 @@ static double criticality(const hq_study_verify_run *r)
 
 static void summary_table(FILE *f, const hq_analysis *a, const hq_study *s, const hq_study_verify *v)
 {
-  fprintf(f, "| requirement |");
+  fprintf(f, "| requirement | the model's own surfaces: cells met |");
   for (int l = 0; l < v->nlayouts; l++) fprintf(f, " %s: cells met | most critical | largest deflection |", v->layout[l].label);
-  fprintf(f, "\n|---|");
+  fprintf(f, "\n|---|---|");
   for (int l = 0; l < v->nlayouts; l++) fprintf(f, "---|---|---|");
   fprintf(f, "\n");
   for (int m = 0; m < a->nmanoeuvres; m++) {
-    fprintf(f, "| %s |", a->manoeuvres[m].type->name);
+    int own = 0, nown = 0;
+    for (int i = 0; i < s->ncells; i++)
+      if (s->cells[i].manoeuvre == m) nown++, own += s->cells[i].flown && s->cells[i].result.met;
+    fprintf(f, "| %s | %d of %d |", a->manoeuvres[m].type->name, own, nown);
     for (int l = 0; l < v->nlayouts; l++) {
       int n = 0, met = 0, worst = -1;
       double wc = INFINITY, big = 0;
@@ -98,9 +102,12 @@ hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep)
     for (int k = 0; k < L->neffectors; k++) fprintf(f, "%s %s", k ? "," : "", L->model->effectors[L->effector[k]].name);
     fprintf(f, ".\n");
   }
+  fprintf(f, "\nPlan views (surfaces coloured by function, each with its region's critical sizing case): "
+             "[optimal](layout-optimal.svg), [sequential](layout-sequential.svg).\n");
   fprintf(f, "\n## Outcome per requirement\n\nThe most critical cell is the first that failed, or else the one with the "
              "least margin on a check (as a fraction of its limit); the largest deflection is that of any of the "
-             "layout's surfaces over all cells.\n\n");
+             "layout's surfaces over all cells. The first column counts the cells the study flew with the model's own "
+             "surfaces and mixing (manoeuvres.md), for comparison.\n\n");
   summary_table(f, a, s, v);
   fprintf(f, "\n## Every cell\n\n| layout | manoeuvre | condition | verdict | largest deflection | on |\n"
              "|---|---|---|---|---|---|\n");
@@ -120,13 +127,50 @@ hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep)
   return HQ_OK;
 }
 
+/* The critical case of a region's layout in problem P, as text. */
+static void critical(const hq_analysis *a, const hq_study *s, const hq_study_sizing *z, const hq_sizing_layout *l,
+                     char *out, size_t n)
+{
+  const hq_study_sizing_problem *P = &z->problem[z->nproblems - 1];
+  out[0] = 0;
+  if (l && l->critical_case >= 0) {
+    char cn[300];
+    hq_report_sizing_case_name(a, s, z->cases[P->cases[l->critical_case]].search, cn, sizeof cn);
+    snprintf(out, n, "sized by %s", cn);
+  }
+}
+
+static hq_status layout_svg(FILE *f, const hq_report *rep, int k)
+{
+  const hq_analysis *a = rep->a;
+  const hq_study *s = rep->s;
+  const hq_study_layout *L = &s->verify->layout[k];
+  hq_avl *g = NULL;
+  hq_diag d;
+  hq_status st = hq_avl_read(a->geometry_path, &g, &d);
+  if (st) return st;
+  char cw[400], cr[400], title[160];
+  critical(a, s, s->sizing, L->wing, cw, sizeof cw);
+  if (s->sizing->rudder) critical(a, s, s->sizing->rudder, L->rudder, cr, sizeof cr);
+  else cr[0] = 0;
+  if (L->wing) snprintf(title, sizeof title, "%s layout, %.2f m^2", L->label, L->area);
+  else snprintf(title, sizeof title, "%s layout: none", L->label);
+  st = hq_study_layout_plan_view(f, g, s->sizing, L->wing, cw[0] ? cw : NULL, s->sizing->rudder, L->rudder,
+                                 cr[0] ? cr : NULL, title, &d);
+  hq_avl_free(g);
+  return st;
+}
+
+hq_status hq_report_write_layout_optimal_svg(FILE *f, const hq_report *rep) { return layout_svg(f, rep, 0); }
+hq_status hq_report_write_layout_sequential_svg(FILE *f, const hq_report *rep) { return layout_svg(f, rep, 1); }
+
 hq_status hq_report_write_verify_csv(FILE *f, const hq_report *rep)
 {
   const hq_analysis *a = rep->a;
   const hq_study *s = rep->s;
   const hq_study_verify *v = s->verify;
   fprintf(f, "layout,area_m2,manoeuvre,condition,mass_case,dataset,flown,met,first_failed,first_failed_time_s,"
-             "largest_deflection_deg,largest_on,reason\n");
+             "first_failed_value,first_failed_margin,unit,largest_deflection_deg,largest_on,reason\n");
   for (int i = 0; i < v->nruns; i++) {
     const hq_study_verify_run *r = &v->runs[i];
     const hq_study_cell *c = &s->cells[r->cell];
@@ -142,8 +186,11 @@ hq_status hq_report_write_verify_csv(FILE *f, const hq_report *rep)
     const hq_manoeuvre_check *k =
       r->flown && r->result.first_failed >= 0 ? &r->result.check[r->result.first_failed] : NULL;
     hq_report_csv_quoted(f, k ? k->name : "");
-    if (k) fprintf(f, ",%.6g,", k->time);
-    else fprintf(f, ",,");
+    if (k) {
+      double sc = hq_manoeuvre_check_scale(k);
+      fprintf(f, ",%.6g,%.6g,%.6g,%s,", k->time, k->value * sc, k->margin * sc, k->unit);
+    } else
+      fprintf(f, ",,,,,");
     if (r->flown) fprintf(f, "%.6g,%s,", r->largest * DEG, r->largest_effector >= 0 ? L->model->effectors[r->largest_effector].name : "");
     else fprintf(f, ",,");
     hq_report_csv_quoted(f, r->flown ? r->result.run.reason : r->message);

@@ -236,13 +236,13 @@ hq_status hq_study_verify_fly(const hq_analysis *a, const hq_study *s, hq_study_
     if ((st = hq_allocation_law_params_init(&p, &ac, tr->x, tr->u, d))) goto done;
     p.neffectors = L->neffectors;
     for (int k = 0; k < L->neffectors; k++) p.effector[k] = L->effector[k];
-    p.dt = a->manoeuvre_settings.dt;
+    p.dt = a->manoeuvres[c->manoeuvre].settings.dt;
     if (!(law = hq_control_law_alloc(hq_control_allocation, &ac, &p, d))) { st = d->status ? d->status : HQ_ENOMEM; goto done; }
     hq_aircraft_set_control_law(&ac, law);
     st = trim(&ac, &t, tr, &ok, r->message, sizeof r->message, "through the allocation", d);
   }
   if (!st && ok) {
-    hq_manoeuvre_setup ms = {&ac, tr->x, tr->u, &a->manoeuvre_settings};
+    hq_manoeuvre_setup ms = {&ac, tr->x, tr->u, &a->manoeuvres[c->manoeuvre].settings};
     st = hq_manoeuvre_fly(T, &ms, &r->result, NULL, &sub);
     if (st == HQ_EUSAGE) {
       snprintf(r->message, sizeof r->message, "cannot be flown: %.580s", sub.message);

@@ -42,6 +42,6 @@ add_test(NAME test_sizing_threads_same_bytes
 # The sized layouts re-flown through the allocation (verify_small.yaml), their models against the lattice.
 hq_test(test_study_verify SOURCES test_study_verify.c LIBS hq_study)
 add_test(NAME test_verify_threads_same_bytes
-  COMMAND sh -c "\"$1\" run tests/study/data/verify_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/verify_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in verification.md verification.csv sizing.md; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done"
+  COMMAND sh -c "\"$1\" run tests/study/data/verify_small.yaml --threads 1 --output \"$2/t1\" >/dev/null && \"$1\" run tests/study/data/verify_small.yaml --threads 2 --output \"$2/t2\" >/dev/null && for f in verification.md verification.csv layout-optimal.svg layout-sequential.svg sizing.md; do cmp \"$2/t1/$f\" \"$2/t2/$f\" || exit 1; done"
   sh $<TARGET_FILE:hqkit> ${CMAKE_CURRENT_BINARY_DIR}/verify_threads
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

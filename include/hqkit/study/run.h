@@ -189,6 +189,12 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
  * per surface side and per control run per side, legend by surface and control name,
  * equal scales on both axes, nose up. */
 hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_diag *d);
+/* Plan view of a sized layout (layout_view.c): the geometry in outline, the wing region's and the
+ * rudder region's surfaces (either may be NULL) coloured by function, each labelled with its span,
+ * hinge and the region's critical case (the text given). */
+hq_status hq_study_layout_plan_view(FILE *f, const hq_avl *g, const hq_study_sizing *zw, const hq_sizing_layout *wing,
+                                    const char *wing_case, const hq_study_sizing *zr, const hq_sizing_layout *rudder,
+                                    const char *rudder_case, const char *title, hq_diag *d);
 
 /* The JSON of one point (used by the report and by hqkit modes --json). */
 void hq_point_write_json(hq_json *j, const hq_model *m, const char *id, const hq_point_result *r);
