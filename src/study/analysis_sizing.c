@@ -195,5 +195,17 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
                                      "calibration", "rudder", "replaces", "verify", NULL};
   if ((st = hq_ynode_check_keys(r->doc, n, "sizing", keys, r->d))) return st;
   if ((st = check_geometry(r, a, &z->wing, n, hq_ynode_get(n, "region")))) return st;
-  return rud ? check_geometry(r, a, &z->rudder, n, hq_ynode_get(rud, "region")) : HQ_OK;
+  if (!rud) return HQ_OK;
+  if ((st = check_geometry(r, a, &z->rudder, n, hq_ynode_get(rud, "region")))) return st;
+  /* the two regions are sized apart: they must not share a part of a surface, or an effector */
+  if (strcmp(z->wing.surface, z->rudder.surface) == 0 && z->rudder.y0 < z->wing.y1 && z->wing.y0 < z->rudder.y1)
+    return hq_ynode_error(r->doc, hq_ynode_get(rud, "region"), r->d, "sizing: rudder: region %g to %g m overlaps the "
+                          "wing's region %g to %g m on surface '%s'", z->rudder.y0, z->rudder.y1, z->wing.y0, z->wing.y1,
+                          z->wing.surface);
+  for (int i = 0; i < z->rudder.nreplaces; i++)
+    for (int j = 0; j < z->wing.nreplaces; j++)
+      if (z->rudder.replaces[i] == z->wing.replaces[j])
+        return hq_ynode_error(r->doc, hq_ynode_get(rud, "replaces"), r->d, "sizing: rudder: replaces '%s', which the "
+                              "wing's region replaces too", a->model->effectors[z->wing.replaces[j]].name);
+  return HQ_OK;
 }
