@@ -117,6 +117,35 @@ static hq_status read_replaces(const hq_yread *r, const hq_analysis *a, hq_ynode
   return HQ_OK;
 }
 
+/* `allocation: {method: wls | rpi, weights: {roll: 1, pitch: 1, yaw: 1}}` of the verification. */
+static hq_status read_allocation(const hq_yread *r, hq_ynode *v, hq_analysis_sizing *z)
+{
+  hq_status st = hq_yread_expect(r, v, HQ_YNODE_MAPPING, "sizing: allocation");
+  if (st) return st;
+  hq_ynode *m = hq_ynode_get(v, "method");
+  if (m) {
+    if ((st = hq_yread_scalar(r, m, "sizing: allocation: method"))) return st;
+    if (strcmp(m->text, "wls") && strcmp(m->text, "rpi"))
+      return hq_ynode_error(r->doc, m, r->d, "sizing: allocation: method: expected wls or rpi, got '%s'", m->text);
+    z->allocation_rpi = strcmp(m->text, "rpi") == 0;
+  }
+  hq_ynode *w = hq_ynode_get(v, "weights");
+  if (w) {
+    if ((st = hq_yread_expect(r, w, HQ_YNODE_MAPPING, "sizing: allocation: weights"))) return st;
+    static const char *const axes[] = {"roll", "pitch", "yaw", NULL};
+    for (int k = 0; k < 3; k++) {
+      hq_ynode *x = hq_ynode_get(w, axes[k]);
+      if (!x) continue;
+      if ((st = hq_yread_quantity(r, x, HQ_DIM_NONE, &z->axis_weight[k]))) return st;
+      if (!(z->axis_weight[k] > 0) || !isfinite(z->axis_weight[k]))
+        return hq_ynode_error(r->doc, x, r->d, "sizing: allocation: weights: %s must be a positive number", axes[k]);
+    }
+    if ((st = hq_ynode_check_keys(r->doc, w, "sizing: allocation: weights", axes, r->d))) return st;
+  }
+  static const char *const keys[] = {"method", "weights", NULL};
+  return hq_ynode_check_keys(r->doc, v, "sizing: allocation", keys, r->d);
+}
+
 static hq_status check_searched(const hq_yread *r, const hq_analysis *a, hq_ynode *n, const char *key, const char *ctl)
 {
   for (int m = 0; m < a->nmanoeuvres; m++)
@@ -140,6 +169,7 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
   z->aileron_travel = 15 * DEG;
   z->max_surfaces = 3;
   z->max_nodes = 100000000;
+  for (int k = 0; k < 3; k++) z->axis_weight[k] = 1.0;
   snprintf(z->pitch, sizeof z->pitch, "elevator");
   snprintf(z->roll, sizeof z->roll, "aileron");
   snprintf(z->yaw, sizeof z->yaw, "rudder");
@@ -191,8 +221,9 @@ hq_status hq_analysis_read_sizing(const hq_yread *r, hq_analysis *a, hq_ynode *n
     if (z->verify && rud && !z->rudder.nreplaces)
       return hq_ynode_error(r->doc, v, r->d, "sizing: verify needs 'replaces:' in 'rudder:' too");
   }
+  if ((v = hq_ynode_get(n, "allocation")) && (st = read_allocation(r, v, z))) return st;
   static const char *const keys[] = {"region", "limit", "aileron_travel", "max_surfaces", "pitch", "roll", "yaw",
-                                     "calibration", "rudder", "replaces", "verify", NULL};
+                                     "calibration", "rudder", "replaces", "verify", "allocation", NULL};
   if ((st = hq_ynode_check_keys(r->doc, n, "sizing", keys, r->d))) return st;
   if ((st = check_geometry(r, a, &z->wing, n, hq_ynode_get(n, "region")))) return st;
   if (!rud) return HQ_OK;

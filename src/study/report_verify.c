@@ -90,9 +90,11 @@ hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep)
   fprintf(f, "Every manoeuvre of the study re-flown, nonlinear, at every condition with every dataset, on the model "
              "with each layout's surfaces (both sides, their derivative tables from the lattice, the dataset's "
              "calibration, stops at %.0f deg) in place of the effectors the regions replace, through the run-time "
-             "allocation (weighted least squares with an active set over the layout's surfaces, B at each run's trim, "
-             "rate limits over the step). The layouts are those sized against both datasets' cases at once "
-             "(sizing.md).\n\n", a->sizing.limit * DEG);
+             "allocation (%s over the layout's surfaces, B at each run's trim, rate limits over the step; axis weights "
+             "roll %g, pitch %g, yaw %g on each axis scaled by its largest |B|). The layouts are those sized against "
+             "both datasets' cases at once (sizing.md).\n\n", a->sizing.limit * DEG,
+          a->sizing.allocation_rpi ? "the redistributed pseudo-inverse" : "weighted least squares with an active set",
+          a->sizing.axis_weight[0], a->sizing.axis_weight[1], a->sizing.axis_weight[2]);
   for (int l = 0; l < v->nlayouts; l++) {
     const hq_study_layout *L = &v->layout[l];
     if (!L->ready) { fprintf(f, "- %s: not flown: %s.\n", L->label, L->message); continue; }

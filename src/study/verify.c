@@ -237,6 +237,13 @@ hq_status hq_study_verify_fly(const hq_analysis *a, const hq_study *s, hq_study_
     p.neffectors = L->neffectors;
     for (int k = 0; k < L->neffectors; k++) p.effector[k] = L->effector[k];
     p.dt = a->manoeuvres[c->manoeuvre].settings.dt;
+    p.rpi = a->sizing.allocation_rpi;
+    /* each axis scaled to order one by its largest |B| over the layout, times the study's weight */
+    for (int ax = 0; ax < HQ_ALLOC_NAXES; ax++) {
+      double big = 0;
+      for (int k = 0; k < L->neffectors; k++) big = fmax(big, fabs(p.B[ax][L->effector[k]]));
+      p.wv[ax] = big > 0 ? a->sizing.axis_weight[ax] / big : 1.0;
+    }
     if (!(law = hq_control_law_alloc(hq_control_allocation, &ac, &p, d))) { st = d->status ? d->status : HQ_ENOMEM; goto done; }
     hq_aircraft_set_control_law(&ac, law);
     st = trim(&ac, &t, tr, &ok, r->message, sizeof r->message, "through the allocation", d);

@@ -101,6 +101,8 @@ int main(void)
   bad("sizing_verify_bool.yaml", HQ_EINPUT, 15, 11, "expected true or false");
   bad("sizing_rudder_overlap.yaml", HQ_EINPUT, 15, 20, "overlaps the wing's region");
   bad("sizing_replaces_shared.yaml", HQ_EINPUT, 18, 15, "which the wing's region replaces too");
+  bad("sizing_allocation_method.yaml", HQ_EINPUT, 14, 24, "expected wls or rpi");
+  bad("sizing_allocation_weight.yaml", HQ_EINPUT, 14, 33, "must be a positive number");
   bad("manoeuvre_gain_unit.yaml", HQ_EINPUT, 10, 20, "a gain needs its unit");
   bad("manoeuvre_gain_dimension.yaml", HQ_EINPUT, 10, 25, "expected a time");
   /* a bank or sideslip loop's two gains in one form, the method's or per the input's effect */

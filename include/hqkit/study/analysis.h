@@ -111,6 +111,8 @@ typedef struct {
   long max_nodes;
   char pitch[HQ_NAME_MAX], roll[HQ_NAME_MAX], yaw[HQ_NAME_MAX];   /* the controls whose searches give the needs */
   int verify;                     /* `verify: true`: re-fly every cell with each layout (hqkit/study/verify.h) */
+  int allocation_rpi;             /* `allocation: {method: rpi}`: the redistributed pseudo-inverse instead of WLS */
+  double axis_weight[3];          /* `allocation: {weights: {roll:, pitch:, yaw:}}`: on each axis' normalisation (1) */
 } hq_analysis_sizing;
 
 typedef struct {
