@@ -432,3 +432,36 @@ double hq_expr_eval(const hq_expr *e, const double *vars)
   default: return eval_program(e, vars);
   }
 }
+
+int hq_expr_hoist_trig(hq_expr *e, int base, int *fn, int *var, int *n, int max)
+{
+  int found = 0, used = *n;
+  int at[HQ_EXPR_MAXCODE]; /* the list entry of each instruction pair, or -1 */
+  for (int i = 0; i < e->ncode; i++) {
+    at[i] = -1;
+    if (i + 1 >= e->ncode || e->op[i] != OP_LOAD || (e->op[i + 1] != OP_SIN && e->op[i + 1] != OP_COS)) continue;
+    int f = e->op[i + 1] == OP_SIN ? HQ_EXPR_FN_SIN : HQ_EXPR_FN_COS, j = 0;
+    while (j < used && !(fn[j] == f && var[j] == e->arg[i])) j++;
+    if (j == used) {
+      if (used >= max) return -1;
+      fn[used] = f, var[used] = e->arg[i], used++;
+    }
+    at[i] = j;
+    found++;
+  }
+  if (!found) return 0;
+  int w = 0;
+  for (int i = 0; i < e->ncode; i++) {
+    if (at[i] >= 0) { /* LOAD v; SIN -> LOAD base + j */
+      e->op[w] = OP_LOAD, e->arg[w] = base + at[i], e->k[w] = 0.0;
+      w++, i++;
+      continue;
+    }
+    e->op[w] = e->op[i], e->arg[w] = e->arg[i], e->k[w] = e->k[i];
+    w++;
+  }
+  e->ncode = w;
+  *n = used;
+  classify(e);
+  return found;
+}

@@ -81,8 +81,12 @@ static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double
 /* The compiled form (model.h): every distinct table input located once, every distinct table
  * looked up once, every distinct "times" factor evaluated once, then the terms summed in their
  * order. The same operations as sum_terms, so the same bits. */
-static hq_status sum_compiled(const hq_aero_program *p, const double *vars, double *c, hq_aero_result *out)
+static hq_status sum_compiled(const hq_aero_program *p, double *vars, double *c, hq_aero_result *out)
 {
+  for (int j = 0; j < p->ntrig; j++) { /* the hoisted functions the factors load */
+    double x = vars[p->trig_var[j]];
+    vars[HQ_AERO_TRIG_VAR + j] = p->trig_fn[j] == HQ_EXPR_FN_SIN ? sin(x) : cos(x);
+  }
   double ax_x[HQ_AERO_MAX_AXES], ax_f[HQ_AERO_MAX_AXES];
   int ax_i[HQ_AERO_MAX_AXES];      /* cell; -1 for NaN */
   unsigned ax_o[HQ_AERO_MAX_AXES]; /* 1 outside the breakpoints (cell and fraction then extrapolate) */
@@ -111,42 +115,67 @@ static hq_status sum_compiled(const hq_aero_program *p, const double *vars, doub
   double slot[HQ_AERO_MAX_SLOTS];
   slot[0] = 1.0;
   hq_status s;
-  if (!outside) {
-    /* the fast lookups can neither flag nor fail here: the others keep their order */
+  /* outside: the range flags of the lookups, from their axes (the first lookup in order on an
+   * axis outside names the table), unless an axis is NaN or outside where a lookup has the error
+   * policy: hq_table_eval then sees every lookup in order */
+  int ordered = 0;
+  if (outside) {
+    int first = -1;
+    unsigned flags = 0;
+    for (int a = 0; a < p->naxes; a++) {
+      const hq_aero_axis *ax = &p->axes[a];
+      if (!ax_o[a] || !ax->dims) continue;
+      if (ax_i[a] < 0 || ax->error) ordered = 1;
+      flags |= ax->dims;
+      if (first < 0 || ax->first_lookup < first) first = ax->first_lookup;
+    }
+    if (flags) {
+      out->range_flags |= flags;
+      if (out->range_table < 0) out->range_table = p->lookups[first].table_index;
+    }
+  }
+  if (!ordered) {
+    /* the fast lookups can neither flag nor fail here: the others keep their order. Outside, a
+     * clamped dimension's fraction is 0 or 1 in its end cell, as hq_table_eval's */
+    for (int g = 0; g < p->ngroups2; g++) {
+      const hq_aero_group2 *G = &p->groups2[g];
+      double f0 = ax_f[G->axis0], f1 = ax_f[G->axis1];
+      if (outside) {
+        if (ax_o[G->axis0] && (G->clamp & 1u)) f0 = f0 < 0 ? 0.0 : 1.0;
+        if (ax_o[G->axis1] && (G->clamp & 2u)) f1 = f1 < 0 ? 0.0 : 1.0;
+      }
+      /* hq_table_lerp2's products, formed once: g0 * g1 * v is (g0 * g1) * v */
+      double g0 = 1.0 - f0, g1 = 1.0 - f1;
+      double w00 = g0 * g1, w10 = f0 * g1, w01 = g0 * f1, w11 = f0 * f1;
+      int n = G->n;
+      const double *v00 = G->values + (ax_i[G->axis0] * G->s0 + ax_i[G->axis1]) * n;
+      const double *v10 = v00 + G->s0 * n, *v01 = v00 + n, *v11 = v10 + n;
+      double y[HQ_AERO_MAX_LOOKUPS];
+      for (int m = 0; m < n; m++) {
+        double sum = 0.0;
+        sum += w00 * v00[m];
+        sum += w10 * v10[m];
+        sum += w01 * v01[m];
+        sum += w11 * v11[m];
+        y[m] = sum;
+      }
+      const int *to = p->group_slot + G->first;
+      for (int m = 0; m < n; m++) slot[to[m]] = y[m];
+    }
     for (int j = 0; j < p->nlut1; j++) {
       const hq_aero_lut *u = &p->lut1[j];
-      slot[u->slot] = hq_table_lerp1(u->values + ax_i[u->axis0], ax_f[u->axis0]);
-    }
-    for (int j = 0; j < p->nlut2; j++) {
-      const hq_aero_lut *u = &p->lut2[j];
-      slot[u->slot] = hq_table_lerp2(u->values + ax_i[u->axis0] * u->s0 + ax_i[u->axis1], u->s0, ax_f[u->axis0],
-                                     ax_f[u->axis1]);
+      double f0 = ax_f[u->axis0];
+      if (outside && ax_o[u->axis0] && (u->clamp & 1u)) f0 = f0 < 0 ? 0.0 : 1.0;
+      slot[u->slot] = hq_table_lerp1(u->values + ax_i[u->axis0], f0);
     }
     for (int j = 0; j < p->nslow; j++)
       if ((s = lookup_slow(&p->lookups[p->slow[j]], ax_x, &slot[1 + p->slow[j]], out))) return s;
   } else {
-    /* in order, for the range flags; inline while inside, or outside with linear extrapolation */
-    for (int l = 0; l < p->nlookups; l++) {
-      const hq_aero_lookup *k = &p->lookups[l];
-      int a0 = k->axis[0], a1 = k->axis[1];
-      unsigned flags;
-      if (k->fast && k->ndim == 1 && ax_i[a0] >= 0 && (!ax_o[a0] || k->linear_out)) {
-        slot[1 + l] = hq_table_lerp1(k->table->values + ax_i[a0], ax_f[a0]);
-        flags = ax_o[a0];
-      } else if (k->fast && k->ndim == 2 && ax_i[a0] >= 0 && ax_i[a1] >= 0 &&
-                 (!(ax_o[a0] | ax_o[a1]) || k->linear_out)) {
-        long s0 = k->table->n[1];
-        slot[1 + l] = hq_table_lerp2(k->table->values + ax_i[a0] * s0 + ax_i[a1], s0, ax_f[a0], ax_f[a1]);
-        flags = ax_o[a0] | ax_o[a1] << 1;
-      } else {
-        if ((s = lookup_slow(k, ax_x, &slot[1 + l], out))) return s;
-        continue;
-      }
-      if (flags) {
-        out->range_flags |= flags;
-        if (out->range_table < 0) out->range_table = k->table_index;
-      }
-    }
+    /* in order, for the first error's table, as evaluating the terms one by one */
+    out->range_flags = 0;
+    out->range_table = -1;
+    for (int l = 0; l < p->nlookups; l++)
+      if ((s = lookup_slow(&p->lookups[l], ax_x, &slot[1 + l], out))) return s;
   }
   double *fs = slot + HQ_AERO_FACTOR_SLOT;
   for (int i = 0; i < p->nfactors; i++) fs[i] = input_value(&p->factors[i], vars);
@@ -191,7 +220,7 @@ static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double
 hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
                        const double *deflection, hq_aero_result *out)
 {
-  double vars[HQ_AV_NFIXED + HQ_MODEL_MAX_EFFECTORS + HQ_MODEL_MAX_CONFIG];
+  double vars[HQ_AERO_TRIG_VAR + HQ_AERO_MAX_TRIG]; /* then the hoisted sines and cosines */
   double d[3];
   for (int i = 0; i < 3; i++) d[i] = m->aero_ref[i] - cg[i];
   /* The airflow the data see: at the CG, or, when their rates are rotations about the reference

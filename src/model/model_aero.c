@@ -195,6 +195,8 @@ static int axis_of(const hq_model *m, hq_aero_program *p, int ti, int d)
   x->inv_h = t->inv_h[d];
   x->lo = t->bp[d][0];
   x->hi = t->bp[d][t->n[d] - 1];
+  x->first_lookup = -1;
+  x->dims = x->error = 0;
   return p->naxes++;
 }
 
@@ -212,11 +214,17 @@ static int lookup_of(const hq_model *m, hq_aero_program *p, int ti)
   k->table_index = ti;
   k->ndim = t->ndim;
   k->fast = t->interp == HQ_INTERP_LINEAR && (t->ndim == 1 || t->ndim == 2);
-  k->linear_out = k->fast;
-  for (int d = 0; d < t->ndim; d++)
-    if (t->range[d] != HQ_RANGE_LINEAR) k->linear_out = 0;
-  for (int d = 0; d < t->ndim; d++)
+  for (int d = 0; d < t->ndim; d++) {
+    if (t->range[d] == HQ_RANGE_CLAMP) k->clamp |= 1u << d;
+    if (t->range[d] == HQ_RANGE_ERROR) k->error |= 1u << d;
+  }
+  for (int d = 0; d < t->ndim; d++) {
     if ((k->axis[d] = axis_of(m, p, ti, d)) < 0) return -1;
+    hq_aero_axis *x = &p->axes[k->axis[d]];
+    if (!x->dims) x->first_lookup = l;
+    x->dims |= 1u << d;
+    if (k->error >> d & 1u) x->error = 1;
+  }
   if (k->fast) {
     hq_aero_lut *u = t->ndim == 1 ? &p->lut1[p->nlut1++] : &p->lut2[p->nlut2++];
     u->values = t->values;
@@ -224,6 +232,7 @@ static int lookup_of(const hq_model *m, hq_aero_program *p, int ti)
     u->slot = 1 + l;
     u->axis0 = k->axis[0];
     u->axis1 = t->ndim == 2 ? k->axis[1] : 0;
+    u->clamp = k->clamp;
   } else {
     p->slow[p->nslow++] = l;
   }
@@ -282,6 +291,77 @@ static int compile_factor(const hq_model *m, hq_aero_program *p, const hq_factor
   return 0;
 }
 
+/* The sines and cosines of a variable in the general "times" factors ("cos(alpha)" in three
+ * drag terms, "sin(alpha)" in two), each evaluated once: the factors are rewritten copies that
+ * load them (hq_expr_hoist_trig); the same operations, so the same bits. */
+static void hoist_trig(hq_aero_program *p)
+{
+  int nh = 0;
+  for (int i = 0; i < p->nfactors && nh < HQ_AERO_MAX_HOISTED; i++) {
+    if (p->factors[i].shape != HQ_EXPR_GENERAL) continue;
+    hq_expr *e = &p->hoisted[nh];
+    *e = *p->factors[i].expr;
+    if (hq_expr_hoist_trig(e, HQ_AERO_TRIG_VAR, p->trig_fn, p->trig_var, &p->ntrig, HQ_AERO_MAX_TRIG) > 0) {
+      p->factors[i] = compile_input(e);
+      nh++;
+    }
+  }
+}
+
+/* The values of the 2-D tables the dataset's terms use, each counted once: room for the
+ * interleaved copies (at most these). */
+static size_t values_2d(const hq_model *m, const hq_dataset *ds)
+{
+  size_t n = 0;
+  for (int ti = 0; ti < m->ntables; ti++) {
+    const hq_table *t = m->tables[ti].table;
+    int used = 0;
+    for (int i = 0; i < ds->nterms && !used; i++)
+      used = ds->terms[i].value.table == ti || (ds->terms[i].has_scale && ds->terms[i].scale.table == ti);
+    if (used && t->ndim == 2) n += (size_t)t->n[0] * (size_t)t->n[1];
+  }
+  return n;
+}
+
+/* The fast 2-D lookups grouped by axis pair and policies, with their values interleaved after the program
+ * in its block, at off_packed (aero_program.h); then the program is ds->compiled. */
+static void group_lookups(hq_dataset *ds, size_t off_prog, size_t off_packed)
+{
+  unsigned char *blk = (unsigned char *)ds->terms;
+  hq_aero_program *p = (hq_aero_program *)(blk + off_prog);
+  int group_of[HQ_AERO_MAX_LOOKUPS];
+  p->ngroups2 = 0;
+  for (int j = 0; j < p->nlut2; j++) {
+    const hq_aero_lut *u = &p->lut2[j];
+    int g = 0;
+    while (g < p->ngroups2 && !(p->groups2[g].axis0 == u->axis0 && p->groups2[g].axis1 == u->axis1 &&
+                                p->groups2[g].s0 == u->s0 && p->groups2[g].clamp == u->clamp))
+      g++;
+    if (g == p->ngroups2)
+      p->groups2[p->ngroups2++] = (hq_aero_group2){.s0 = u->s0, .axis0 = u->axis0, .axis1 = u->axis1, .clamp = u->clamp};
+    p->groups2[g].n++;
+    group_of[j] = g;
+  }
+  double *packed = (double *)(blk + off_packed);
+  int first = 0;
+  for (int g = 0; g < p->ngroups2; g++) {
+    hq_aero_group2 *G = &p->groups2[g];
+    G->first = first;
+    G->values = packed;
+    int m = 0, n0 = 0;
+    for (int j = 0; j < p->nlut2; j++) {
+      if (group_of[j] != g) continue;
+      const hq_table *t = p->lookups[p->lut2[j].slot - 1].table;
+      n0 = t->n[0];
+      for (long c = 0; c < (long)t->n[0] * G->s0; c++) packed[c * G->n + m] = t->values[c];
+      p->group_slot[first + m++] = p->lut2[j].slot;
+    }
+    packed += (size_t)n0 * (size_t)G->s0 * (size_t)G->n;
+    first += G->n;
+  }
+  ds->compiled = p;
+}
+
 /* Lookups are numbered in the order the terms first use them, so evaluating them in order
  * reports range flags and errors as evaluating the terms one by one would. The program goes
  * into the block of ds->terms (shrunk to its terms), so hq_model_free frees it with them. */
@@ -296,9 +376,13 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   size_t off_lut1 = off_factors + ROUND64(HQ_AERO_MAX_FACTORS * sizeof(hq_aero_input));
   size_t off_lut2 = off_lut1 + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(hq_aero_lut));
   size_t off_slow = off_lut2 + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(hq_aero_lut));
-  size_t off_terms = off_slow + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
-  size_t bytes = off_terms + nt * sizeof(hq_aero_cterm);
+  size_t off_groups = off_slow + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
+  size_t off_gslot = off_groups + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(hq_aero_group2));
+  size_t off_hoisted = off_gslot + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
+  size_t off_terms = off_hoisted + ROUND64(HQ_AERO_MAX_HOISTED * sizeof(hq_expr));
+  size_t off_packed = ROUND64(off_terms + nt * sizeof(hq_aero_cterm));
 #undef ROUND64
+  size_t bytes = off_packed + values_2d(m, ds) * sizeof(double);
   unsigned char *blk = realloc(ds->terms, bytes);
   if (!blk) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
   ds->terms = (hq_aero_term *)blk;
@@ -310,6 +394,9 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   p->lut1 = (hq_aero_lut *)(blk + off_lut1);
   p->lut2 = (hq_aero_lut *)(blk + off_lut2);
   p->slow = (int *)(blk + off_slow);
+  p->groups2 = (hq_aero_group2 *)(blk + off_groups);
+  p->group_slot = (int *)(blk + off_gslot);
+  p->hoisted = (hq_expr *)(blk + off_hoisted);
   p->terms = (hq_aero_cterm *)(blk + off_terms);
   p->nterms = ds->nterms;
   ds->compiled = NULL;
@@ -325,7 +412,8 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
     if (simple < 0) return HQ_OK;
     c->general = !simple;
   }
-  ds->compiled = p;
+  hoist_trig(p);
+  group_lookups(ds, off_prog, off_packed);
   return HQ_OK;
 }
 

@@ -61,6 +61,16 @@ hq_status hq_expr_compile(hq_expr *e, const char *text, hq_expr_lookup lookup, v
 /* Evaluate with vars[] indexed as resolved at compile time. Pure, no allocation. */
 double hq_expr_eval(const hq_expr *e, const double *vars);
 
+/* For a caller that evaluates several expressions at one variable vector (the aerodynamic
+ * build-up): every sine or cosine of a bare variable in e ("cos(alpha)") becomes a load of a
+ * variable the caller computes once, index base + j, where entry j of the caller's list
+ * (fn[j]: HQ_EXPR_FN_SIN or HQ_EXPR_FN_COS, of variable var[j]; *n entries, at most max,
+ * shared by every expression given) says which; e's shape is classified again ("cos(alpha)" is
+ * then a plain variable). The same operations on the same values, so the same result. Returns
+ * the number of functions taken out, or -1 (e unchanged) when the list is full. */
+enum { HQ_EXPR_FN_SIN, HQ_EXPR_FN_COS };
+int hq_expr_hoist_trig(hq_expr *e, int base, int *fn, int *var, int *n, int max);
+
 #ifdef __cplusplus
 }
 #endif
