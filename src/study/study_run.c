@@ -49,8 +49,10 @@ static hq_status run_job(queue *q, int i, hq_diag *d)
   hq_study *s = q->s;
   switch (q->phase) {
   case 0: return i < s->npoints ? run_point(q, i, d) : hq_study_stall_run(q->a, &s->stall[i - s->npoints], d);
-  case 1: return i < s->ncells ? hq_study_cell_run(q->a, s, &s->cells[i], d)
-                               : hq_study_search_run(q->a, s, &s->searches[i - s->ncells], d);
+  case 1: /* the searches (a dozen runs each) first, the cells (one run) last: short jobs fill the
+           * end of the phase, so that no thread idles while another finishes a long search */
+    return i < s->nsearches ? hq_study_search_run(q->a, s, &s->searches[i], d)
+                            : hq_study_cell_run(q->a, s, &s->cells[i - s->nsearches], d);
   default: return hq_study_sizing_run_fly(q->a, s, &s->needs[i], d);
   }
 }
