@@ -225,6 +225,15 @@ hq_status hq_air_data(const hq_model *m, double vt, double alpha, double beta, d
  * allocation-free. */
 hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
                        const double *deflection, hq_aero_result *out);
+/* hq_aero_eval at the deflections (full), and again with each of the n effectors zero[i] at 0 in
+ * turn (without[i]), for the increments of scaled effectors (hq_aircraft_set_effectiveness): the
+ * same results as n + 1 calls of hq_aero_eval in that order, the table lookups shared when their
+ * inputs read none of those effectors (then only the factors that do and the sums are evaluated
+ * again). *nok: -1 when full failed, else the number of without[] evaluated before one failed (n
+ * when none did; that one's range flags are in without[*nok]). */
+hq_status hq_aero_eval_zeroed(const hq_model *m, int dataset, const double cg[3], const double *config,
+                              const hq_air *air, const double *deflection, int n, const int *zero, hq_aero_result *full,
+                              hq_aero_result *without, int *nok);
 
 /* Thrust (N) of engine e (running) at the engine state (percent for F-16 power, fraction
  * otherwise) and air data; range receives the thrust tables' out-of-range bits. */

@@ -465,3 +465,10 @@ int hq_expr_hoist_trig(hq_expr *e, int base, int *fn, int *var, int *n, int max)
   classify(e);
   return found;
 }
+
+int hq_expr_uses(const hq_expr *e, int var)
+{
+  for (int i = 0; i < e->ncode; i++)
+    if (e->op[i] == OP_LOAD && e->arg[i] == var) return 1;
+  return 0;
+}

@@ -62,29 +62,27 @@ static int apparent_mass_accelerations(const hq_aircraft *ac, double rho, const 
   return hq_dense_cholesky_solve(&G[0][0], 6, 6, acc);
 }
 
-/* The aerodynamic increments of the scaled effectors (hq_aircraft_set_effectiveness): one more
- * evaluation per scaled effector, with its deflection at 0. */
-static hq_status scale_effectiveness(const hq_aircraft *ac, hq_outputs *y)
+/* The aerodynamic increments of the scaled effectors (hq_aircraft_set_effectiveness): the data
+ * again with each one's deflection at 0 (without[0..n-1], in effector order, of which nok were
+ * evaluated before status failed). */
+static hq_status scale_effectiveness(const hq_aircraft *ac, hq_outputs *y, const int *zero, int n,
+                                     const hq_aero_result *without, int nok, hq_status status)
 {
-  const hq_model *m = ac->model;
-  hq_aero_result full = y->aero, without;
-  double defl[HQ_AC_MAX_EFFECTORS];
-  for (int k = 0; k < m->neffectors; k++) defl[k] = y->deflection[k];
-  for (int e = 0; e < m->neffectors; e++) {
-    double f = ac->effectiveness[e];
-    if (f == 1.0) continue;
-    defl[e] = 0.0;
-    hq_status s = hq_aero_eval(m, ac->dataset, ac->mass.cg, ac->config, &y->air, defl, &without);
-    defl[e] = y->deflection[e];
-    y->range_flags |= without.range_flags;
-    if (s) return s;
+  hq_aero_result full = y->aero;
+  for (int k = 0; k < n && k <= nok; k++) {
+    if (k == nok) { /* the one that failed */
+      y->range_flags |= without[k].range_flags;
+      return status;
+    }
+    double f = ac->effectiveness[zero[k]];
+    y->range_flags |= without[k].range_flags;
     for (int i = 0; i < 6; i++) {
-      y->aero.coeff[i] += (f - 1.0) * (full.coeff[i] - without.coeff[i]);
-      y->aero.coeff_ref[i] += (f - 1.0) * (full.coeff_ref[i] - without.coeff_ref[i]);
+      y->aero.coeff[i] += (f - 1.0) * (full.coeff[i] - without[k].coeff[i]);
+      y->aero.coeff_ref[i] += (f - 1.0) * (full.coeff_ref[i] - without[k].coeff_ref[i]);
     }
     for (int i = 0; i < 3; i++) {
-      y->aero.force[i] += (f - 1.0) * (full.force[i] - without.force[i]);
-      y->aero.moment[i] += (f - 1.0) * (full.moment[i] - without.moment[i]);
+      y->aero.force[i] += (f - 1.0) * (full.force[i] - without[k].force[i]);
+      y->aero.moment[i] += (f - 1.0) * (full.moment[i] - without[k].moment[i]);
     }
   }
   return HQ_OK;
@@ -103,11 +101,23 @@ hq_status hq_dynamics_eval(const hq_aircraft *ac, const double *x, const double 
   hq_status s = hq_air_data(m, vt, alpha, beta, x[HQ_X_ALT], p, q, r, &y->air, NULL);
   if (s) return s;
   actuator_rates(ac, x, u, xdot, y->deflection);
-  s = hq_aero_eval(m, ac->dataset, ac->mass.cg, ac->config, &y->air, y->deflection, &y->aero);
-  y->range_flags = y->aero.range_flags;
-  y->range_table = y->aero.range_table;
-  if (s) return s;
-  if (ac->nscaled && (s = scale_effectiveness(ac, y))) return s;
+  if (!ac->nscaled) {
+    s = hq_aero_eval(m, ac->dataset, ac->mass.cg, ac->config, &y->air, y->deflection, &y->aero);
+    y->range_flags = y->aero.range_flags;
+    y->range_table = y->aero.range_table;
+    if (s) return s;
+  } else { /* the scaled effectors' increments with the same table lookups */
+    int zero[HQ_AC_MAX_EFFECTORS], n = 0, nok;
+    hq_aero_result without[HQ_AC_MAX_EFFECTORS];
+    for (int e = 0; e < m->neffectors; e++)
+      if (ac->effectiveness[e] != 1.0) zero[n++] = e;
+    s = hq_aero_eval_zeroed(m, ac->dataset, ac->mass.cg, ac->config, &y->air, y->deflection, n, zero, &y->aero,
+                            without, &nok);
+    y->range_flags = y->aero.range_flags;
+    y->range_table = y->aero.range_table;
+    if (nok < 0) return s;
+    if ((s = scale_effectiveness(ac, y, zero, n, without, nok, s))) return s;
+  }
 
   /* engines: thrust, moment about the CG, angular momentum */
   double F[3], M[3], h[3] = {0, 0, 0};

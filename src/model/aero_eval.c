@@ -81,12 +81,8 @@ static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double
 /* The compiled form (model.h): every distinct table input located once, every distinct table
  * looked up once, every distinct "times" factor evaluated once, then the terms summed in their
  * order. The same operations as sum_terms, so the same bits. */
-static hq_status sum_compiled(const hq_aero_program *p, double *vars, double *c, hq_aero_result *out)
+static hq_status lookups_compiled(const hq_aero_program *p, const double *vars, double *slot, hq_aero_result *out)
 {
-  for (int j = 0; j < p->ntrig; j++) { /* the hoisted functions the factors load */
-    double x = vars[p->trig_var[j]];
-    vars[HQ_AERO_TRIG_VAR + j] = p->trig_fn[j] == HQ_EXPR_FN_SIN ? sin(x) : cos(x);
-  }
   double ax_x[HQ_AERO_MAX_AXES], ax_f[HQ_AERO_MAX_AXES];
   int ax_i[HQ_AERO_MAX_AXES];      /* cell; -1 for NaN */
   unsigned ax_o[HQ_AERO_MAX_AXES]; /* 1 outside the breakpoints (cell and fraction then extrapolate) */
@@ -112,7 +108,6 @@ static hq_status sum_compiled(const hq_aero_program *p, double *vars, double *c,
       outside = 1;
     }
   }
-  double slot[HQ_AERO_MAX_SLOTS];
   slot[0] = 1.0;
   hq_status s;
   /* outside: the range flags of the lookups, from their axes (the first lookup in order on an
@@ -177,9 +172,31 @@ static hq_status sum_compiled(const hq_aero_program *p, double *vars, double *c,
     for (int l = 0; l < p->nlookups; l++)
       if ((s = lookup_slow(&p->lookups[l], ax_x, &slot[1 + l], out))) return s;
   }
+  return HQ_OK;
+}
+
+/* The hoisted sines and cosines of variable var (-1: all) into vars. */
+static void trig_compiled(const hq_aero_program *p, double *vars, int var)
+{
+  for (int j = 0; j < p->ntrig; j++)
+    if (var < 0 || p->trig_var[j] == var) {
+      double x = vars[p->trig_var[j]];
+      vars[HQ_AERO_TRIG_VAR + j] = p->trig_fn[j] == HQ_EXPR_FN_SIN ? sin(x) : cos(x);
+    }
+}
+
+/* The "times" factors and the constants into their slots. */
+static void factors_compiled(const hq_aero_program *p, double *vars, double *slot)
+{
+  trig_compiled(p, vars, -1);
   double *fs = slot + HQ_AERO_FACTOR_SLOT;
   for (int i = 0; i < p->nfactors; i++) fs[i] = input_value(&p->factors[i], vars);
   memcpy(slot + HQ_AERO_CONST_SLOT, p->consts, (size_t)p->nconsts * sizeof *p->consts);
+}
+
+/* The terms summed in their order. */
+static void terms_compiled(const hq_aero_program *p, const double *slot, double *c)
+{
   /* consecutive terms of one coefficient add up in a register, not through c[] in memory
    * (a store-to-load round trip per term); the additions and their order are the same */
   int cur = p->nterms > 0 ? p->terms[0].coeff : 0;
@@ -199,7 +216,6 @@ static hq_status sum_compiled(const hq_aero_program *p, double *vars, double *c,
     }
   }
   c[cur] = acc;
-  return HQ_OK;
 }
 
 /* Term by term, for a dataset without a compiled form. */
@@ -217,11 +233,17 @@ static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double
   return HQ_OK;
 }
 
-hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
-                       const double *deflection, hq_aero_result *out)
-{
+/* The variables the data read, and what turns their coefficients into the result. */
+typedef struct {
   double vars[HQ_AERO_TRIG_VAR + HQ_AERO_MAX_TRIG]; /* then the hoisted sines and cosines */
-  double d[3];
+  double d[3];            /* r_ref - r_cg */
+  double alpha, q_scale;
+} aero_inputs;
+
+static void inputs_of(const hq_model *m, const double cg[3], const double *config, const hq_air *air,
+                      const double *deflection, aero_inputs *in)
+{
+  double *vars = in->vars, *d = in->d;
   for (int i = 0; i < 3; i++) d[i] = m->aero_ref[i] - cg[i];
   /* The airflow the data see: at the CG, or, when their rates are rotations about the reference
    * point (rotation_centre: reference_point), at that point, v_ref = v_cg + w x (r_ref - r_cg);
@@ -253,17 +275,18 @@ hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const
   vars[HQ_AV_R] = air->r;
   for (int k = 0; k < m->neffectors; k++) vars[HQ_AV_NFIXED + k] = deflection[k];
   for (int k = 0; k < m->nconfig; k++) vars[HQ_AV_NFIXED + m->neffectors + k] = config[k];
+  in->alpha = alpha;
+  in->q_scale = q_scale;
+}
 
-  out->range_flags = 0;
-  out->range_table = -1;
-  double c[HQ_NCOEFF] = {0};
-  const hq_dataset *ds = &m->datasets[dataset];
-  hq_status s = ds->compiled ? sum_compiled(ds->compiled, vars, c, out) : sum_terms(m, ds, vars, c, out);
-  if (s) return s;
-  if (q_scale != 1.0)
-    for (int i = 0; i < HQ_NCOEFF; i++) c[i] *= q_scale;
+/* Coefficients c (the data's axes and point) to the result's about the CG, forces and moments. */
+static void finish(const hq_model *m, const aero_inputs *in, const hq_air *air, double *c, hq_aero_result *out)
+{
+  const double *d = in->d;
+  double alpha = in->alpha;
+  if (in->q_scale != 1.0)
+    for (int i = 0; i < HQ_NCOEFF; i++) c[i] *= in->q_scale;
   for (int i = 0; i < HQ_NCOEFF; i++) out->coeff_ref[i] = c[i];
-
   /* to body axes: stability axes are body axes turned by alpha about y (the data's alpha) */
   double cb[HQ_NCOEFF];
   if (m->stability_axes) {
@@ -294,5 +317,78 @@ hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const
   out->moment[0] = qS * m->b * out->coeff[HQ_CL_ROLL];
   out->moment[1] = qS * m->c * out->coeff[HQ_CM];
   out->moment[2] = qS * m->b * out->coeff[HQ_CN];
+}
+
+hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
+                       const double *deflection, hq_aero_result *out)
+{
+  aero_inputs in;
+  inputs_of(m, cg, config, air, deflection, &in);
+  out->range_flags = 0;
+  out->range_table = -1;
+  double c[HQ_NCOEFF] = {0};
+  const hq_dataset *ds = &m->datasets[dataset];
+  hq_status s;
+  if (ds->compiled) {
+    double slot[HQ_AERO_MAX_SLOTS];
+    if ((s = lookups_compiled(ds->compiled, in.vars, slot, out))) return s;
+    factors_compiled(ds->compiled, in.vars, slot);
+    terms_compiled(ds->compiled, slot, c);
+  } else if ((s = sum_terms(m, ds, in.vars, c, out))) {
+    return s;
+  }
+  finish(m, &in, air, c, out);
+  return HQ_OK;
+}
+
+hq_status hq_aero_eval_zeroed(const hq_model *m, int dataset, const double cg[3], const double *config,
+                              const hq_air *air, const double *deflection, int n, const int *zero, hq_aero_result *full,
+                              hq_aero_result *without, int *nok)
+{
+  const hq_dataset *ds = &m->datasets[dataset];
+  const hq_aero_program *p = ds->compiled;
+  unsigned mask = 0;
+  for (int i = 0; i < n; i++) mask |= 1u << zero[i];
+  hq_status s;
+  *nok = -1;
+  if (!p || (p->axis_effectors & mask)) { /* a table reads one of them: every evaluation in full */
+    if ((s = hq_aero_eval(m, dataset, cg, config, air, deflection, full))) return s;
+    double defl[HQ_MODEL_MAX_EFFECTORS];
+    for (int k = 0; k < m->neffectors; k++) defl[k] = deflection[k];
+    for (*nok = 0; *nok < n; ++*nok) {
+      defl[zero[*nok]] = 0.0;
+      s = hq_aero_eval(m, dataset, cg, config, air, defl, &without[*nok]);
+      defl[zero[*nok]] = deflection[zero[*nok]];
+      if (s) return s;
+    }
+    return HQ_OK;
+  }
+  aero_inputs in;
+  inputs_of(m, cg, config, air, deflection, &in);
+  full->range_flags = 0;
+  full->range_table = -1;
+  double slot[HQ_AERO_MAX_SLOTS], c[HQ_NCOEFF] = {0};
+  if ((s = lookups_compiled(p, in.vars, slot, full))) return s;
+  factors_compiled(p, in.vars, slot);
+  terms_compiled(p, slot, c);
+  finish(m, &in, air, c, full);
+  /* the same lookups (their inputs read none of the effectors): the factors that read the
+   * effector again with it at 0, and the sums */
+  for (*nok = 0; *nok < n; ++*nok) {
+    int e = zero[*nok], var = HQ_AV_NFIXED + e;
+    hq_aero_result *w = &without[*nok];
+    w->range_flags = full->range_flags;
+    w->range_table = full->range_table;
+    double keep = in.vars[var], s2[HQ_AERO_MAX_SLOTS], c2[HQ_NCOEFF] = {0};
+    memcpy(s2, slot, sizeof s2);
+    in.vars[var] = 0.0;
+    trig_compiled(p, in.vars, var);
+    for (int f = 0; f < p->nfactors; f++)
+      if (p->factor_effectors[f] >> e & 1u) s2[HQ_AERO_FACTOR_SLOT + f] = input_value(&p->factors[f], in.vars);
+    in.vars[var] = keep;
+    trig_compiled(p, in.vars, var);
+    terms_compiled(p, s2, c2);
+    finish(m, &in, air, c2, w);
+  }
   return HQ_OK;
 }

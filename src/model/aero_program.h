@@ -94,6 +94,8 @@ struct hq_aero_program {
   int ntrig;              /* the hoisted functions: fn (HQ_EXPR_FN_SIN or _COS) of variable var */
   int trig_fn[HQ_AERO_MAX_TRIG], trig_var[HQ_AERO_MAX_TRIG];
   hq_expr *hoisted;       /* HQ_AERO_MAX_HOISTED rewritten copies the factors may point to */
+  unsigned axis_effectors; /* bit e: a table input reads effector e's deflection */
+  unsigned *factor_effectors; /* per factor, bit e: it reads effector e's deflection */
   int ngroups2;           /* lut2 regrouped by axis pair and policies */
   hq_aero_group2 *groups2;
   int *group_slot;

@@ -308,6 +308,31 @@ static void hoist_trig(hq_aero_program *p)
   }
 }
 
+static int input_reads(const hq_aero_input *in, int var)
+{
+  if (in->shape == HQ_EXPR_GENERAL) return hq_expr_uses(in->expr, var);
+  return in->shape != HQ_EXPR_CONST && in->var == var;
+}
+
+/* Which effectors' deflections the table inputs and each factor read (a hoisted sine or cosine
+ * of one counts as reading it), for hq_aero_eval_zeroed. */
+static void effector_reads(const hq_model *m, hq_aero_program *p)
+{
+  p->axis_effectors = 0;
+  for (int f = 0; f < p->nfactors; f++) p->factor_effectors[f] = 0;
+  for (int e = 0; e < m->neffectors; e++) {
+    int var = HQ_AV_NFIXED + e;
+    for (int a = 0; a < p->naxes; a++)
+      if (input_reads(&p->axes[a].in, var)) p->axis_effectors |= 1u << e;
+    for (int f = 0; f < p->nfactors; f++) {
+      int reads = input_reads(&p->factors[f], var);
+      for (int j = 0; j < p->ntrig; j++)
+        if (p->trig_var[j] == var && input_reads(&p->factors[f], HQ_AERO_TRIG_VAR + j)) reads = 1;
+      if (reads) p->factor_effectors[f] |= 1u << e;
+    }
+  }
+}
+
 /* The values of the 2-D tables the dataset's terms use, each counted once: room for the
  * interleaved copies (at most these). */
 static size_t values_2d(const hq_model *m, const hq_dataset *ds)
@@ -379,7 +404,8 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   size_t off_groups = off_slow + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
   size_t off_gslot = off_groups + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(hq_aero_group2));
   size_t off_hoisted = off_gslot + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
-  size_t off_terms = off_hoisted + ROUND64(HQ_AERO_MAX_HOISTED * sizeof(hq_expr));
+  size_t off_feff = off_hoisted + ROUND64(HQ_AERO_MAX_HOISTED * sizeof(hq_expr));
+  size_t off_terms = off_feff + ROUND64(HQ_AERO_MAX_FACTORS * sizeof(unsigned));
   size_t off_packed = ROUND64(off_terms + nt * sizeof(hq_aero_cterm));
 #undef ROUND64
   size_t bytes = off_packed + values_2d(m, ds) * sizeof(double);
@@ -397,6 +423,7 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   p->groups2 = (hq_aero_group2 *)(blk + off_groups);
   p->group_slot = (int *)(blk + off_gslot);
   p->hoisted = (hq_expr *)(blk + off_hoisted);
+  p->factor_effectors = (unsigned *)(blk + off_feff);
   p->terms = (hq_aero_cterm *)(blk + off_terms);
   p->nterms = ds->nterms;
   ds->compiled = NULL;
@@ -413,6 +440,7 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
     c->general = !simple;
   }
   hoist_trig(p);
+  effector_reads(m, p);
   group_lookups(ds, off_prog, off_packed);
   return HQ_OK;
 }

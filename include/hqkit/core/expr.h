@@ -69,6 +69,8 @@ double hq_expr_eval(const hq_expr *e, const double *vars);
  * then a plain variable). The same operations on the same values, so the same result. Returns
  * the number of functions taken out, or -1 (e unchanged) when the list is full. */
 enum { HQ_EXPR_FN_SIN, HQ_EXPR_FN_COS };
+/* 1 when e reads variable var. */
+int hq_expr_uses(const hq_expr *e, int var);
 int hq_expr_hoist_trig(hq_expr *e, int base, int *fn, int *var, int *n, int max);
 
 #ifdef __cplusplus
