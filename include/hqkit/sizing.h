@@ -135,6 +135,12 @@ typedef struct {
 hq_status hq_sizing_candidates_from_lattice(const hq_avl *g, const hq_vlm_options *o, const hq_vlm_region *rg, int naxes,
                                             int ncase, const hq_sizing_condition *cases, double *area, double *power,
                                             hq_diag *d);
+/* The same on up to nthreads threads (at most HQ_SIZING_MAX_THREADS): the cases in contiguous runs,
+ * cut where the Mach changes when it can; each case's powers are the same bytes on any number. */
+#define HQ_SIZING_MAX_THREADS 16
+hq_status hq_sizing_candidates_threads(const hq_avl *g, const hq_vlm_options *o, const hq_vlm_region *rg, int naxes,
+                                       int ncase, const hq_sizing_condition *cases, double *area, double *power,
+                                       int nthreads, hq_diag *d);
 
 #ifdef __cplusplus
 }

@@ -114,7 +114,7 @@ static void rudder_sequential(const hq_sizing_problem *p, hq_sizing_layout *l, i
 
 /* Size one region (the wing's pitch and roll, naxes 2, or the rudder's yaw, naxes 1). */
 static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_analysis_sizing_region *rcfg, int naxes,
-                             hq_study_sizing *z, hq_diag *d)
+                             int nthreads, hq_study_sizing *z, hq_diag *d)
 {
   const hq_analysis_sizing *cfg = &a->sizing;
   z->naxes = naxes;
@@ -169,7 +169,7 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
       }
     for (int i = 0; i < z->ncases; i++)
       cond[i] = (hq_sizing_condition){z->cases[order[i]].alpha, z->cases[order[i]].mach, z->cases[order[i]].factor};
-    st = hq_sizing_candidates_from_lattice(g, NULL, &rg, naxes, z->ncases, cond, z->area, power, d);
+    st = hq_sizing_candidates_threads(g, NULL, &rg, naxes, z->ncases, cond, z->area, power, nthreads, d);
     for (int i = 0; !st && i < z->ncases; i++)
       memcpy(&z->power[(size_t)order[i] * ncol * na], &power[(size_t)i * ncol * na], ncol * na * sizeof *power);
   }
@@ -217,17 +217,17 @@ static hq_status size_region(const hq_analysis *a, const hq_study *s, const hq_a
   return st;
 }
 
-hq_status hq_study_size(const hq_analysis *a, const hq_study *s, hq_study_sizing **out, hq_diag *d)
+hq_status hq_study_size(const hq_analysis *a, const hq_study *s, int nthreads, hq_study_sizing **out, hq_diag *d)
 {
   *out = NULL;
   if (!a->sizing.enabled) return HQ_OK;
   hq_study_sizing *z = calloc(1, sizeof *z);
   if (!z) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
   *out = z;
-  hq_status st = size_region(a, s, &a->sizing.wing, 2, z, d);
+  hq_status st = size_region(a, s, &a->sizing.wing, 2, nthreads, z, d);
   if (st || !a->sizing.rudder.enabled) return st;
   if (!(z->rudder = calloc(1, sizeof *z->rudder))) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing: out of memory");
-  return size_region(a, s, &a->sizing.rudder, 1, z->rudder, d);
+  return size_region(a, s, &a->sizing.rudder, 1, nthreads, z->rudder, d);
 }
 
 void hq_study_sizing_free(hq_study_sizing *z)

@@ -134,7 +134,7 @@ hq_status hq_study_run_progress(const hq_analysis *a, int nthreads, hq_study_pro
   if (!st) q.phase = 1, q.njobs = s->ncells + s->nsearches, st = run_phase(&q, nthreads, d);
   if (!st) st = hq_study_needs(a, s->points, s->cells, s->searches, s->nsearches, &s->needs, &s->nneeds, d);
   if (!st) q.total = done + s->nneeds, q.phase = 2, q.njobs = s->nneeds, st = run_phase(&q, nthreads, d);
-  if (!st) st = hq_study_size(a, s, &s->sizing, d); /* one thread: a search over the cases the searches gave */
+  if (!st) st = hq_study_size(a, s, nthreads, &s->sizing, d); /* the lattice's cases on the threads */
   pthread_mutex_destroy(&q.lock);
   clock_gettime(CLOCK_MONOTONIC, &t1);
   s->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);

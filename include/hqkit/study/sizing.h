@@ -69,8 +69,10 @@ typedef struct hq_study_sizing {
 struct hq_study;
 
 /* Size the analysis' region against the study's searches (after they ran), into *out (allocated
- * here: hq_study_sizing_free). A study without `sizing:` gets NULL. Errors: the lattice's, HQ_ENOMEM. */
-hq_status hq_study_size(const hq_analysis *a, const struct hq_study *s, hq_study_sizing **out, hq_diag *d);
+ * here: hq_study_sizing_free), the lattice's cases on up to nthreads threads (the same bytes on
+ * any number). A study without `sizing:` gets NULL. Errors: the lattice's, HQ_ENOMEM. */
+hq_status hq_study_size(const hq_analysis *a, const struct hq_study *s, int nthreads, hq_study_sizing **out,
+                        hq_diag *d);
 void hq_study_sizing_free(hq_study_sizing *z);
 
 #ifdef __cplusplus
