@@ -195,7 +195,16 @@ static void factors_compiled(const hq_aero_program *p, double *vars, double *slo
 }
 
 /* The terms summed in their order. */
-static void terms_compiled(const hq_aero_program *p, const double *slot, double *c)
+static inline double term_value(const hq_aero_cterm *t, const double *slot)
+{
+  if (!t->general) return slot[t->x] * slot[t->y];
+  double v = t->k * slot[t->a] * slot[t->b], sc = t->ks * slot[t->c] * slot[t->d];
+  return v * sc;
+}
+
+/* post[i], when not NULL: the coefficient's sum once term i is added (where the sums again
+ * without an effector start from). */
+static void terms_compiled(const hq_aero_program *p, const double *slot, double *c, double *post)
 {
   /* consecutive terms of one coefficient add up in a register, not through c[] in memory
    * (a store-to-load round trip per term); the additions and their order are the same */
@@ -208,14 +217,24 @@ static void terms_compiled(const hq_aero_program *p, const double *slot, double 
       cur = t->coeff;
       acc = c[cur];
     }
-    if (!t->general) {
-      acc += slot[t->x] * slot[t->y];
-    } else {
-      double v = t->k * slot[t->a] * slot[t->b], sc = t->ks * slot[t->c] * slot[t->d];
-      acc += v * sc;
-    }
+    acc += term_value(t, slot);
+    if (post) post[i] = acc;
   }
   c[cur] = acc;
+}
+
+/* The sums of terms_compiled again with effector e's factors changed in slot, into c (the full
+ * sums on entry): only the runs of one coefficient's terms from their first term that reads the
+ * effector (and the runs after it of a coefficient that changed), each from the sum it had there
+ * (aero_program.h); the same additions in the same order as the whole loop. */
+static void terms_again(const hq_aero_program *p, const double *slot, const double *post, int e, double *c)
+{
+  const hq_aero_segment *g = p->segments + p->segment_first[e];
+  for (int i = 0; i < p->nsegments[e]; i++, g++) {
+    double acc = g->from >= 0 ? post[g->from] : g->from == HQ_AERO_FROM_ZERO ? 0.0 : c[g->coeff];
+    for (int j = g->start; j < g->end; j++) acc += term_value(&p->terms[j], slot);
+    c[g->coeff] = acc;
+  }
 }
 
 /* Term by term, for a dataset without a compiled form. */
@@ -238,6 +257,7 @@ typedef struct {
   double vars[HQ_AERO_TRIG_VAR + HQ_AERO_MAX_TRIG]; /* then the hoisted sines and cosines */
   double d[3];            /* r_ref - r_cg */
   double alpha, q_scale;
+  double ca, sa;          /* cos and sin of alpha, for stability axes */
 } aero_inputs;
 
 static void inputs_of(const hq_model *m, const double cg[3], const double *config, const hq_air *air,
@@ -277,20 +297,20 @@ static void inputs_of(const hq_model *m, const double cg[3], const double *confi
   for (int k = 0; k < m->nconfig; k++) vars[HQ_AV_NFIXED + m->neffectors + k] = config[k];
   in->alpha = alpha;
   in->q_scale = q_scale;
+  if (m->stability_axes) in->ca = cos(alpha), in->sa = sin(alpha); /* once for hq_aero_eval_zeroed's sums */
 }
 
 /* Coefficients c (the data's axes and point) to the result's about the CG, forces and moments. */
 static void finish(const hq_model *m, const aero_inputs *in, const hq_air *air, double *c, hq_aero_result *out)
 {
   const double *d = in->d;
-  double alpha = in->alpha;
   if (in->q_scale != 1.0)
     for (int i = 0; i < HQ_NCOEFF; i++) c[i] *= in->q_scale;
   for (int i = 0; i < HQ_NCOEFF; i++) out->coeff_ref[i] = c[i];
   /* to body axes: stability axes are body axes turned by alpha about y (the data's alpha) */
   double cb[HQ_NCOEFF];
   if (m->stability_axes) {
-    double ca = cos(alpha), sa = sin(alpha);
+    double ca = in->ca, sa = in->sa;
     double cd = c[HQ_CX], cl = c[HQ_CZ];
     cb[HQ_CX] = -cd * ca + cl * sa;
     cb[HQ_CY] = c[HQ_CY];
@@ -333,7 +353,7 @@ hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const
     double slot[HQ_AERO_MAX_SLOTS];
     if ((s = lookups_compiled(ds->compiled, in.vars, slot, out))) return s;
     factors_compiled(ds->compiled, in.vars, slot);
-    terms_compiled(ds->compiled, slot, c);
+    terms_compiled(ds->compiled, slot, c, NULL);
   } else if ((s = sum_terms(m, ds, in.vars, c, out))) {
     return s;
   }
@@ -370,24 +390,29 @@ hq_status hq_aero_eval_zeroed(const hq_model *m, int dataset, const double cg[3]
   double slot[HQ_AERO_MAX_SLOTS], c[HQ_NCOEFF] = {0};
   if ((s = lookups_compiled(p, in.vars, slot, full))) return s;
   factors_compiled(p, in.vars, slot);
-  terms_compiled(p, slot, c);
+  double post[HQ_MODEL_MAX_TERMS], c_full[HQ_NCOEFF];
+  terms_compiled(p, slot, c, post);
+  for (int i = 0; i < HQ_NCOEFF; i++) c_full[i] = c[i]; /* finish scales c */
   finish(m, &in, air, c, full);
   /* the same lookups (their inputs read none of the effectors): the factors that read the
-   * effector again with it at 0, and the sums */
+   * effector again with it at 0, in place (restored after), and the sums from where they differ */
   for (*nok = 0; *nok < n; ++*nok) {
     int e = zero[*nok], var = HQ_AV_NFIXED + e;
     hq_aero_result *w = &without[*nok];
     w->range_flags = full->range_flags;
     w->range_table = full->range_table;
-    double keep = in.vars[var], s2[HQ_AERO_MAX_SLOTS], c2[HQ_NCOEFF] = {0};
-    memcpy(s2, slot, sizeof s2);
+    double keep = in.vars[var], kept[HQ_AERO_MAX_FACTORS], c2[HQ_NCOEFF];
+    for (int i = 0; i < HQ_NCOEFF; i++) c2[i] = c_full[i];
+    double *fs = slot + HQ_AERO_FACTOR_SLOT;
     in.vars[var] = 0.0;
     trig_compiled(p, in.vars, var);
     for (int f = 0; f < p->nfactors; f++)
-      if (p->factor_effectors[f] >> e & 1u) s2[HQ_AERO_FACTOR_SLOT + f] = input_value(&p->factors[f], in.vars);
+      if (p->factor_effectors[f] >> e & 1u) kept[f] = fs[f], fs[f] = input_value(&p->factors[f], in.vars);
     in.vars[var] = keep;
     trig_compiled(p, in.vars, var);
-    terms_compiled(p, s2, c2);
+    terms_again(p, slot, post, e, c2);
+    for (int f = 0; f < p->nfactors; f++)
+      if (p->factor_effectors[f] >> e & 1u) fs[f] = kept[f];
     finish(m, &in, air, c2, w);
   }
   return HQ_OK;

@@ -82,6 +82,14 @@ typedef struct {
   double k, ks;           /* the value's and the scale's constants */
 } hq_aero_cterm;
 
+/* A stretch of terms summed again without an effector (hq_aero_eval_zeroed): terms [start, end)
+ * of coefficient coeff, from the full sum's post[from] (the sum once term from is added), from 0
+ * (the coefficient's first terms), or from the coefficient's sum so far without the effector. */
+enum { HQ_AERO_FROM_ZERO = -1, HQ_AERO_FROM_AGAIN = -2 };
+typedef struct {
+  int coeff, start, end, from;
+} hq_aero_segment;
+
 struct hq_aero_program {
   int naxes, nlookups, nfactors, nconsts, nterms;
   double consts[HQ_AERO_MAX_CONSTS]; /* copied to their slots on every evaluation */
@@ -96,6 +104,9 @@ struct hq_aero_program {
   hq_expr *hoisted;       /* HQ_AERO_MAX_HOISTED rewritten copies the factors may point to */
   unsigned axis_effectors; /* bit e: a table input reads effector e's deflection */
   unsigned *factor_effectors; /* per factor, bit e: it reads effector e's deflection */
+  unsigned *term_effectors;   /* per term, the same of its factors */
+  int segment_first[HQ_MODEL_MAX_EFFECTORS], nsegments[HQ_MODEL_MAX_EFFECTORS];
+  hq_aero_segment *segments;  /* each effector's, in term order */
   int ngroups2;           /* lut2 regrouped by axis pair and policies */
   hq_aero_group2 *groups2;
   int *group_slot;

@@ -331,6 +331,39 @@ static void effector_reads(const hq_model *m, hq_aero_program *p)
       if (reads) p->factor_effectors[f] |= 1u << e;
     }
   }
+  for (int i = 0; i < p->nterms; i++) {
+    const hq_aero_cterm *t = &p->terms[i];
+    int sl[4] = {t->general ? t->a : t->x, t->general ? t->b : t->y, t->general ? t->c : 0, t->general ? t->d : 0};
+    p->term_effectors[i] = 0;
+    for (int k = 0; k < 4; k++)
+      if (sl[k] >= HQ_AERO_FACTOR_SLOT && sl[k] < HQ_AERO_FACTOR_SLOT + p->nfactors)
+        p->term_effectors[i] |= p->factor_effectors[sl[k] - HQ_AERO_FACTOR_SLOT];
+  }
+  /* each effector's stretches: the terms_compiled loop, run by run (at most one stretch a run) */
+  int ns = 0;
+  for (int e = 0; e < m->neffectors; e++) {
+    unsigned diverged = 0, started = 0;
+    int last_end[HQ_NCOEFF]; /* where the coefficient's previous run ended */
+    p->segment_first[e] = ns;
+    for (int i = 0; i < p->nterms;) {
+      int k = p->terms[i].coeff, end = i, j = i;
+      while (end < p->nterms && p->terms[end].coeff == k) end++;
+      if (diverged >> k & 1u) {
+        p->segments[ns++] = (hq_aero_segment){k, i, end, HQ_AERO_FROM_AGAIN};
+      } else {
+        while (j < end && !(p->term_effectors[j] >> e & 1u)) j++;
+        if (j < end) {
+          int from = j > i ? j - 1 : (started >> k & 1u) ? last_end[k] - 1 : HQ_AERO_FROM_ZERO;
+          p->segments[ns++] = (hq_aero_segment){k, j, end, from};
+          diverged |= 1u << k;
+        }
+      }
+      started |= 1u << k;
+      last_end[k] = end;
+      i = end;
+    }
+    p->nsegments[e] = ns - p->segment_first[e];
+  }
 }
 
 /* The values of the 2-D tables the dataset's terms use, each counted once: room for the
@@ -405,7 +438,12 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   size_t off_gslot = off_groups + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(hq_aero_group2));
   size_t off_hoisted = off_gslot + ROUND64(HQ_AERO_MAX_LOOKUPS * sizeof(int));
   size_t off_feff = off_hoisted + ROUND64(HQ_AERO_MAX_HOISTED * sizeof(hq_expr));
-  size_t off_terms = off_feff + ROUND64(HQ_AERO_MAX_FACTORS * sizeof(unsigned));
+  size_t off_teff = off_feff + ROUND64(HQ_AERO_MAX_FACTORS * sizeof(unsigned));
+  int nruns = 0; /* runs of consecutive terms of one coefficient */
+  for (int i = 0; i < ds->nterms; i++) nruns += i == 0 || ds->terms[i].coeff != ds->terms[i - 1].coeff;
+  size_t off_seg = off_teff + ROUND64(nt * sizeof(unsigned));
+  size_t off_terms = off_seg + ROUND64((size_t)(m->neffectors > 0 ? m->neffectors : 1) * (size_t)(nruns > 0 ? nruns : 1) *
+                                       sizeof(hq_aero_segment));
   size_t off_packed = ROUND64(off_terms + nt * sizeof(hq_aero_cterm));
 #undef ROUND64
   size_t bytes = off_packed + values_2d(m, ds) * sizeof(double);
@@ -424,6 +462,8 @@ static hq_status compile_dataset(const hq_model *m, hq_dataset *ds, hq_diag *d)
   p->group_slot = (int *)(blk + off_gslot);
   p->hoisted = (hq_expr *)(blk + off_hoisted);
   p->factor_effectors = (unsigned *)(blk + off_feff);
+  p->term_effectors = (unsigned *)(blk + off_teff);
+  p->segments = (hq_aero_segment *)(blk + off_seg);
   p->terms = (hq_aero_cterm *)(blk + off_terms);
   p->nterms = ds->nterms;
   ds->compiled = NULL;
