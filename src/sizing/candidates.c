@@ -26,7 +26,7 @@ static void *run_chunk(void *arg)
   int naxes = k->naxes, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh;
   double *power = k->power;
   hq_diag *d = &k->d;
-  double *parts = malloc((size_t)ncol * HQ_VLM_NCOEF * sizeof *parts);
+  double *parts = malloc((size_t)naxes * ncol * HQ_VLM_NCOEF * sizeof *parts);
   if (!parts) {
     k->status = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "sizing candidates: out of memory");
     return NULL;
@@ -46,15 +46,17 @@ static void *run_chunk(void *arg)
     }
     hq_vlm_cond cond;
     hq_vlm_cond_init(v, &cond, cases[c].alpha);
-    /* pitch and roll from the pair moved alike and opposite; yaw with the region's own pairing */
+    /* pitch and roll from the pair moved alike and opposite; yaw with the region's own pairing;
+     * the axes' regions at one base state */
     static const int coef2[2] = {HQ_VLM_CM, HQ_VLM_CROLL_B};
-    for (int a = 0; a < naxes && !s; a++) {
-      hq_vlm_region r = *rg;
-      if (naxes == 2) r.sgndup = a == 0 ? 1.0 : -1.0;
-      if ((s = hq_vlm_region_derivs(v, &cond, &r, parts, NULL, d))) break;
+    hq_vlm_region r[2] = {*rg, *rg};
+    double *out[2] = {parts, parts + (size_t)ncol * HQ_VLM_NCOEF};
+    if (naxes == 2) r[0].sgndup = 1.0, r[1].sgndup = -1.0;
+    if ((s = hq_vlm_regions_derivs(v, &cond, naxes, r, out, NULL, d))) break;
+    for (int a = 0; a < naxes; a++) {
       int kk = naxes == 2 ? coef2[a] : HQ_VLM_CYAW_B;
       for (int j = 0; j < ncol; j++)
-        power[((size_t)c * ncol + j) * naxes + a] = cases[c].factor * parts[(size_t)j * HQ_VLM_NCOEF + kk];
+        power[((size_t)c * ncol + j) * naxes + a] = cases[c].factor * out[a][(size_t)j * HQ_VLM_NCOEF + kk];
     }
   }
   hq_vlm_free(v);

@@ -616,11 +616,12 @@ hq_status hq_vlm_region_areas(const hq_vlm *v, const hq_vlm_region *rg, double *
   return st;
 }
 
-hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
-                               double *out, int *lattice_strips, hq_diag *d)
+/* The region's columns at the base state f (base_state at the condition). */
+static hq_status region_derivs_at(hq_vlm *v, const frame *f_, const hq_vlm_region *rg, double *out,
+                                  int *lattice_strips, hq_diag *d)
 {
-  hq_status st = check_cond(v, c, d);
-  if (st) return st;
+  hq_status st;
+  frame f = *f_;
   int N = v->nv, ns = v->ns, np = rg->nstrip, nh = rg->nhinge, ncol = np * nh;
   int *part = malloc((size_t)ns * sizeof *part);
   double *rhs = malloc((size_t)N * ncol * sizeof *rhs);
@@ -634,8 +635,6 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
     free(rhs);
     return st;
   }
-  frame f;
-  base_state(v, c, &f);
   memset(rhs, 0, (size_t)N * ncol * sizeof *rhs);
   for (int s = 0; s < ns; s++) {
     if (part[s] < 0) continue;
@@ -669,6 +668,24 @@ hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_reg
     deriv_column(v, &f, zero, zero, &rhs[(size_t)j * N], v->avl_ctrl, &out[(size_t)j * HQ_VLM_NCOEF]);
   free(part);
   free(rhs);
+  return HQ_OK;
+}
+
+hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
+                               double *out, int *lattice_strips, hq_diag *d)
+{
+  return hq_vlm_regions_derivs(v, c, 1, rg, &out, lattice_strips, d);
+}
+
+hq_status hq_vlm_regions_derivs(hq_vlm *v, const hq_vlm_cond *c, int n, const hq_vlm_region *rg, double *const *out,
+                                int *lattice_strips, hq_diag *d)
+{
+  hq_status st = check_cond(v, c, d);
+  if (st) return st;
+  frame f;
+  base_state(v, c, &f); /* the regions' right-hand sides and forces read it, none changes it */
+  for (int i = 0; i < n; i++)
+    if ((st = region_derivs_at(v, &f, &rg[i], out[i], i == 0 ? lattice_strips : NULL, d))) return st;
   return HQ_OK;
 }
 

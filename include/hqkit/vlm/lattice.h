@@ -141,6 +141,11 @@ typedef struct {
  * Errors: HQ_EINPUT for a bad region (empty part, hinge outside 0..1, unknown surface). */
 hq_status hq_vlm_region_derivs(hq_vlm *v, const hq_vlm_cond *c, const hq_vlm_region *rg,
                                double *out, int *lattice_strips, hq_diag *d);
+/* The same for n regions at one condition (out[i] for rg[i]; lattice_strips for rg[0]), its
+ * base state (the lattice's circulation and force kernels) solved once: the same bytes as n
+ * calls of hq_vlm_region_derivs. */
+hq_status hq_vlm_regions_derivs(hq_vlm *v, const hq_vlm_cond *c, int n, const hq_vlm_region *rg, double *const *out,
+                                int *lattice_strips, hq_diag *d);
 
 /* area[h * nstrip + s]: the planform area of part s aft of hinge h (chord times (1 - x/c) over
  * each lattice strip's y-z width), the moved image included. Errors as hq_vlm_region_derivs. */
