@@ -13,3 +13,5 @@ hq_test(test_apparent_mass SOURCES test_apparent_mass.c LIBS hq_dynamics)
 target_link_options(test_apparent_mass PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 # rotation_centre: the airflow the data see when their rates are rotations about the reference point.
 hq_test(test_rotation_centre SOURCES test_rotation_centre.c LIBS hq_dynamics)
+# hq_aero_eval_zeroed (the scaled effectors' increments, shared lookups) bit for bit against separate evaluations.
+hq_test(test_aero_zeroed SOURCES test_aero_zeroed.c LIBS hq_dynamics)
