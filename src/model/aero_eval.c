@@ -81,7 +81,7 @@ static hq_status lookup_slow(const hq_aero_lookup *k, const double *ax_x, double
 /* The compiled form (model.h): every distinct table input located once, every distinct table
  * looked up once, every distinct "times" factor evaluated once, then the terms summed in their
  * order. The same operations as sum_terms, so the same bits. */
-static hq_status sum_compiled(const hq_aero_program *p, const double *vars, double *c, hq_aero_result *out)
+static hq_status lookups_compiled(const hq_aero_program *p, const double *vars, double *slot, hq_aero_result *out)
 {
   double ax_x[HQ_AERO_MAX_AXES], ax_f[HQ_AERO_MAX_AXES];
   int ax_i[HQ_AERO_MAX_AXES];      /* cell; -1 for NaN */
@@ -108,49 +108,104 @@ static hq_status sum_compiled(const hq_aero_program *p, const double *vars, doub
       outside = 1;
     }
   }
-  double slot[HQ_AERO_MAX_SLOTS];
   slot[0] = 1.0;
   hq_status s;
-  if (!outside) {
-    /* the fast lookups can neither flag nor fail here: the others keep their order */
+  /* outside: the range flags of the lookups, from their axes (the first lookup in order on an
+   * axis outside names the table), unless an axis is NaN or outside where a lookup has the error
+   * policy: hq_table_eval then sees every lookup in order */
+  int ordered = 0;
+  if (outside) {
+    int first = -1;
+    unsigned flags = 0;
+    for (int a = 0; a < p->naxes; a++) {
+      const hq_aero_axis *ax = &p->axes[a];
+      if (!ax_o[a] || !ax->dims) continue;
+      if (ax_i[a] < 0 || ax->error) ordered = 1;
+      flags |= ax->dims;
+      if (first < 0 || ax->first_lookup < first) first = ax->first_lookup;
+    }
+    if (flags) {
+      out->range_flags |= flags;
+      if (out->range_table < 0) out->range_table = p->lookups[first].table_index;
+    }
+  }
+  if (!ordered) {
+    /* the fast lookups can neither flag nor fail here: the others keep their order. Outside, a
+     * clamped dimension's fraction is 0 or 1 in its end cell, as hq_table_eval's */
+    for (int g = 0; g < p->ngroups2; g++) {
+      const hq_aero_group2 *G = &p->groups2[g];
+      double f0 = ax_f[G->axis0], f1 = ax_f[G->axis1];
+      if (outside) {
+        if (ax_o[G->axis0] && (G->clamp & 1u)) f0 = f0 < 0 ? 0.0 : 1.0;
+        if (ax_o[G->axis1] && (G->clamp & 2u)) f1 = f1 < 0 ? 0.0 : 1.0;
+      }
+      /* hq_table_lerp2's products, formed once: g0 * g1 * v is (g0 * g1) * v */
+      double g0 = 1.0 - f0, g1 = 1.0 - f1;
+      double w00 = g0 * g1, w10 = f0 * g1, w01 = g0 * f1, w11 = f0 * f1;
+      int n = G->n;
+      const double *v00 = G->values + (ax_i[G->axis0] * G->s0 + ax_i[G->axis1]) * n;
+      const double *v10 = v00 + G->s0 * n, *v01 = v00 + n, *v11 = v10 + n;
+      double y[HQ_AERO_MAX_LOOKUPS];
+      for (int m = 0; m < n; m++) {
+        double sum = 0.0;
+        sum += w00 * v00[m];
+        sum += w10 * v10[m];
+        sum += w01 * v01[m];
+        sum += w11 * v11[m];
+        y[m] = sum;
+      }
+      const int *to = p->group_slot + G->first;
+      for (int m = 0; m < n; m++) slot[to[m]] = y[m];
+    }
     for (int j = 0; j < p->nlut1; j++) {
       const hq_aero_lut *u = &p->lut1[j];
-      slot[u->slot] = hq_table_lerp1(u->values + ax_i[u->axis0], ax_f[u->axis0]);
-    }
-    for (int j = 0; j < p->nlut2; j++) {
-      const hq_aero_lut *u = &p->lut2[j];
-      slot[u->slot] = hq_table_lerp2(u->values + ax_i[u->axis0] * u->s0 + ax_i[u->axis1], u->s0, ax_f[u->axis0],
-                                     ax_f[u->axis1]);
+      double f0 = ax_f[u->axis0];
+      if (outside && ax_o[u->axis0] && (u->clamp & 1u)) f0 = f0 < 0 ? 0.0 : 1.0;
+      slot[u->slot] = hq_table_lerp1(u->values + ax_i[u->axis0], f0);
     }
     for (int j = 0; j < p->nslow; j++)
       if ((s = lookup_slow(&p->lookups[p->slow[j]], ax_x, &slot[1 + p->slow[j]], out))) return s;
   } else {
-    /* in order, for the range flags; inline while inside, or outside with linear extrapolation */
-    for (int l = 0; l < p->nlookups; l++) {
-      const hq_aero_lookup *k = &p->lookups[l];
-      int a0 = k->axis[0], a1 = k->axis[1];
-      unsigned flags;
-      if (k->fast && k->ndim == 1 && ax_i[a0] >= 0 && (!ax_o[a0] || k->linear_out)) {
-        slot[1 + l] = hq_table_lerp1(k->table->values + ax_i[a0], ax_f[a0]);
-        flags = ax_o[a0];
-      } else if (k->fast && k->ndim == 2 && ax_i[a0] >= 0 && ax_i[a1] >= 0 &&
-                 (!(ax_o[a0] | ax_o[a1]) || k->linear_out)) {
-        long s0 = k->table->n[1];
-        slot[1 + l] = hq_table_lerp2(k->table->values + ax_i[a0] * s0 + ax_i[a1], s0, ax_f[a0], ax_f[a1]);
-        flags = ax_o[a0] | ax_o[a1] << 1;
-      } else {
-        if ((s = lookup_slow(k, ax_x, &slot[1 + l], out))) return s;
-        continue;
-      }
-      if (flags) {
-        out->range_flags |= flags;
-        if (out->range_table < 0) out->range_table = k->table_index;
-      }
-    }
+    /* in order, for the first error's table, as evaluating the terms one by one */
+    out->range_flags = 0;
+    out->range_table = -1;
+    for (int l = 0; l < p->nlookups; l++)
+      if ((s = lookup_slow(&p->lookups[l], ax_x, &slot[1 + l], out))) return s;
   }
+  return HQ_OK;
+}
+
+/* The hoisted sines and cosines of variable var (-1: all) into vars. */
+static void trig_compiled(const hq_aero_program *p, double *vars, int var)
+{
+  for (int j = 0; j < p->ntrig; j++)
+    if (var < 0 || p->trig_var[j] == var) {
+      double x = vars[p->trig_var[j]];
+      vars[HQ_AERO_TRIG_VAR + j] = p->trig_fn[j] == HQ_EXPR_FN_SIN ? sin(x) : cos(x);
+    }
+}
+
+/* The "times" factors and the constants into their slots. */
+static void factors_compiled(const hq_aero_program *p, double *vars, double *slot)
+{
+  trig_compiled(p, vars, -1);
   double *fs = slot + HQ_AERO_FACTOR_SLOT;
   for (int i = 0; i < p->nfactors; i++) fs[i] = input_value(&p->factors[i], vars);
   memcpy(slot + HQ_AERO_CONST_SLOT, p->consts, (size_t)p->nconsts * sizeof *p->consts);
+}
+
+/* The terms summed in their order. */
+static inline double term_value(const hq_aero_cterm *t, const double *slot)
+{
+  if (!t->general) return slot[t->x] * slot[t->y];
+  double v = t->k * slot[t->a] * slot[t->b], sc = t->ks * slot[t->c] * slot[t->d];
+  return v * sc;
+}
+
+/* post[i], when not NULL: the coefficient's sum once term i is added (where the sums again
+ * without an effector start from). */
+static void terms_compiled(const hq_aero_program *p, const double *slot, double *c, double *post)
+{
   /* consecutive terms of one coefficient add up in a register, not through c[] in memory
    * (a store-to-load round trip per term); the additions and their order are the same */
   int cur = p->nterms > 0 ? p->terms[0].coeff : 0;
@@ -162,15 +217,24 @@ static hq_status sum_compiled(const hq_aero_program *p, const double *vars, doub
       cur = t->coeff;
       acc = c[cur];
     }
-    if (!t->general) {
-      acc += slot[t->x] * slot[t->y];
-    } else {
-      double v = t->k * slot[t->a] * slot[t->b], sc = t->ks * slot[t->c] * slot[t->d];
-      acc += v * sc;
-    }
+    acc += term_value(t, slot);
+    if (post) post[i] = acc;
   }
   c[cur] = acc;
-  return HQ_OK;
+}
+
+/* The sums of terms_compiled again with effector e's factors changed in slot, into c (the full
+ * sums on entry): only the runs of one coefficient's terms from their first term that reads the
+ * effector (and the runs after it of a coefficient that changed), each from the sum it had there
+ * (aero_program.h); the same additions in the same order as the whole loop. */
+static void terms_again(const hq_aero_program *p, const double *slot, const double *post, int e, double *c)
+{
+  const hq_aero_segment *g = p->segments + p->segment_first[e];
+  for (int i = 0; i < p->nsegments[e]; i++, g++) {
+    double acc = g->from >= 0 ? post[g->from] : g->from == HQ_AERO_FROM_ZERO ? 0.0 : c[g->coeff];
+    for (int j = g->start; j < g->end; j++) acc += term_value(&p->terms[j], slot);
+    c[g->coeff] = acc;
+  }
 }
 
 /* Term by term, for a dataset without a compiled form. */
@@ -188,11 +252,18 @@ static hq_status sum_terms(const hq_model *m, const hq_dataset *ds, const double
   return HQ_OK;
 }
 
-hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
-                       const double *deflection, hq_aero_result *out)
+/* The variables the data read, and what turns their coefficients into the result. */
+typedef struct {
+  double vars[HQ_AERO_TRIG_VAR + HQ_AERO_MAX_TRIG]; /* then the hoisted sines and cosines */
+  double d[3];            /* r_ref - r_cg */
+  double alpha, q_scale;
+  double ca, sa;          /* cos and sin of alpha, for stability axes */
+} aero_inputs;
+
+static void inputs_of(const hq_model *m, const double cg[3], const double *config, const hq_air *air,
+                      const double *deflection, aero_inputs *in)
 {
-  double vars[HQ_AV_NFIXED + HQ_MODEL_MAX_EFFECTORS + HQ_MODEL_MAX_CONFIG];
-  double d[3];
+  double *vars = in->vars, *d = in->d;
   for (int i = 0; i < 3; i++) d[i] = m->aero_ref[i] - cg[i];
   /* The airflow the data see: at the CG, or, when their rates are rotations about the reference
    * point (rotation_centre: reference_point), at that point, v_ref = v_cg + w x (r_ref - r_cg);
@@ -224,21 +295,22 @@ hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const
   vars[HQ_AV_R] = air->r;
   for (int k = 0; k < m->neffectors; k++) vars[HQ_AV_NFIXED + k] = deflection[k];
   for (int k = 0; k < m->nconfig; k++) vars[HQ_AV_NFIXED + m->neffectors + k] = config[k];
+  in->alpha = alpha;
+  in->q_scale = q_scale;
+  if (m->stability_axes) in->ca = cos(alpha), in->sa = sin(alpha); /* once for hq_aero_eval_zeroed's sums */
+}
 
-  out->range_flags = 0;
-  out->range_table = -1;
-  double c[HQ_NCOEFF] = {0};
-  const hq_dataset *ds = &m->datasets[dataset];
-  hq_status s = ds->compiled ? sum_compiled(ds->compiled, vars, c, out) : sum_terms(m, ds, vars, c, out);
-  if (s) return s;
-  if (q_scale != 1.0)
-    for (int i = 0; i < HQ_NCOEFF; i++) c[i] *= q_scale;
+/* Coefficients c (the data's axes and point) to the result's about the CG, forces and moments. */
+static void finish(const hq_model *m, const aero_inputs *in, const hq_air *air, double *c, hq_aero_result *out)
+{
+  const double *d = in->d;
+  if (in->q_scale != 1.0)
+    for (int i = 0; i < HQ_NCOEFF; i++) c[i] *= in->q_scale;
   for (int i = 0; i < HQ_NCOEFF; i++) out->coeff_ref[i] = c[i];
-
   /* to body axes: stability axes are body axes turned by alpha about y (the data's alpha) */
   double cb[HQ_NCOEFF];
   if (m->stability_axes) {
-    double ca = cos(alpha), sa = sin(alpha);
+    double ca = in->ca, sa = in->sa;
     double cd = c[HQ_CX], cl = c[HQ_CZ];
     cb[HQ_CX] = -cd * ca + cl * sa;
     cb[HQ_CY] = c[HQ_CY];
@@ -265,5 +337,83 @@ hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const
   out->moment[0] = qS * m->b * out->coeff[HQ_CL_ROLL];
   out->moment[1] = qS * m->c * out->coeff[HQ_CM];
   out->moment[2] = qS * m->b * out->coeff[HQ_CN];
+}
+
+hq_status hq_aero_eval(const hq_model *m, int dataset, const double cg[3], const double *config, const hq_air *air,
+                       const double *deflection, hq_aero_result *out)
+{
+  aero_inputs in;
+  inputs_of(m, cg, config, air, deflection, &in);
+  out->range_flags = 0;
+  out->range_table = -1;
+  double c[HQ_NCOEFF] = {0};
+  const hq_dataset *ds = &m->datasets[dataset];
+  hq_status s;
+  if (ds->compiled) {
+    double slot[HQ_AERO_MAX_SLOTS];
+    if ((s = lookups_compiled(ds->compiled, in.vars, slot, out))) return s;
+    factors_compiled(ds->compiled, in.vars, slot);
+    terms_compiled(ds->compiled, slot, c, NULL);
+  } else if ((s = sum_terms(m, ds, in.vars, c, out))) {
+    return s;
+  }
+  finish(m, &in, air, c, out);
+  return HQ_OK;
+}
+
+hq_status hq_aero_eval_zeroed(const hq_model *m, int dataset, const double cg[3], const double *config,
+                              const hq_air *air, const double *deflection, int n, const int *zero, hq_aero_result *full,
+                              hq_aero_result *without, int *nok)
+{
+  const hq_dataset *ds = &m->datasets[dataset];
+  const hq_aero_program *p = ds->compiled;
+  unsigned mask = 0;
+  for (int i = 0; i < n; i++) mask |= 1u << zero[i];
+  hq_status s;
+  *nok = -1;
+  if (!p || (p->axis_effectors & mask)) { /* a table reads one of them: every evaluation in full */
+    if ((s = hq_aero_eval(m, dataset, cg, config, air, deflection, full))) return s;
+    double defl[HQ_MODEL_MAX_EFFECTORS];
+    for (int k = 0; k < m->neffectors; k++) defl[k] = deflection[k];
+    for (*nok = 0; *nok < n; ++*nok) {
+      defl[zero[*nok]] = 0.0;
+      s = hq_aero_eval(m, dataset, cg, config, air, defl, &without[*nok]);
+      defl[zero[*nok]] = deflection[zero[*nok]];
+      if (s) return s;
+    }
+    return HQ_OK;
+  }
+  aero_inputs in;
+  inputs_of(m, cg, config, air, deflection, &in);
+  full->range_flags = 0;
+  full->range_table = -1;
+  double slot[HQ_AERO_MAX_SLOTS], c[HQ_NCOEFF] = {0};
+  if ((s = lookups_compiled(p, in.vars, slot, full))) return s;
+  factors_compiled(p, in.vars, slot);
+  double post[HQ_MODEL_MAX_TERMS], c_full[HQ_NCOEFF];
+  terms_compiled(p, slot, c, post);
+  for (int i = 0; i < HQ_NCOEFF; i++) c_full[i] = c[i]; /* finish scales c */
+  finish(m, &in, air, c, full);
+  /* the same lookups (their inputs read none of the effectors): the factors that read the
+   * effector again with it at 0, in place (restored after), and the sums from where they differ */
+  for (*nok = 0; *nok < n; ++*nok) {
+    int e = zero[*nok], var = HQ_AV_NFIXED + e;
+    hq_aero_result *w = &without[*nok];
+    w->range_flags = full->range_flags;
+    w->range_table = full->range_table;
+    double keep = in.vars[var], kept[HQ_AERO_MAX_FACTORS], c2[HQ_NCOEFF];
+    for (int i = 0; i < HQ_NCOEFF; i++) c2[i] = c_full[i];
+    double *fs = slot + HQ_AERO_FACTOR_SLOT;
+    in.vars[var] = 0.0;
+    trig_compiled(p, in.vars, var);
+    for (int f = 0; f < p->nfactors; f++)
+      if (p->factor_effectors[f] >> e & 1u) kept[f] = fs[f], fs[f] = input_value(&p->factors[f], in.vars);
+    in.vars[var] = keep;
+    trig_compiled(p, in.vars, var);
+    terms_again(p, slot, post, e, c2);
+    for (int f = 0; f < p->nfactors; f++)
+      if (p->factor_effectors[f] >> e & 1u) fs[f] = kept[f];
+    finish(m, &in, air, c2, w);
+  }
   return HQ_OK;
 }

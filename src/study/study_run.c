@@ -51,8 +51,10 @@ static hq_status run_job(queue *q, int i, hq_diag *d)
   hq_study *s = q->s;
   switch (q->phase) {
   case 0: return i < s->npoints ? run_point(q, i, d) : hq_study_stall_run(q->a, &s->stall[i - s->npoints], d);
-  case 1: return i < s->ncells ? hq_study_cell_run(q->a, s, &s->cells[i], d)
-                               : hq_study_search_run(q->a, s, &s->searches[i - s->ncells], d);
+  case 1: /* the searches (a dozen runs each) first, the cells (one run) last: short jobs fill the
+           * end of the phase, so that no thread idles while another finishes a long search */
+    return i < s->nsearches ? hq_study_search_run(q->a, s, &s->searches[i], d)
+                            : hq_study_cell_run(q->a, s, &s->cells[i - s->nsearches], d);
   case 2: return hq_study_sizing_run_fly(q->a, s, &s->needs[i], d);
   default: return hq_study_verify_fly(q->a, s, &s->verify->runs[i], d);
   }
@@ -135,7 +137,7 @@ hq_status hq_study_run_progress(const hq_analysis *a, int nthreads, hq_study_pro
   if (!st) q.phase = 1, q.njobs = s->ncells + s->nsearches, st = run_phase(&q, nthreads, d);
   if (!st) st = hq_study_needs(a, s->points, s->cells, s->searches, s->nsearches, &s->needs, &s->nneeds, d);
   if (!st) q.total = done + s->nneeds, q.phase = 2, q.njobs = s->nneeds, st = run_phase(&q, nthreads, d);
-  if (!st) st = hq_study_size(a, s, &s->sizing, d); /* one thread: a search over the cases the searches gave */
+  if (!st) st = hq_study_size(a, s, nthreads, &s->sizing, d); /* the lattice's cases on the threads */
   if (!st) st = hq_study_verify_prepare(a, s, &s->verify, d); /* the layouts' models, one lattice each */
   if (!st && s->verify)
     q.total = done + s->verify->nruns, q.phase = 3, q.njobs = s->verify->nruns, st = run_phase(&q, nthreads, d);

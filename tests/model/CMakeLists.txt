@@ -15,3 +15,5 @@ target_link_options(test_apparent_mass PRIVATE -Wl,--wrap=malloc -Wl,--wrap=call
 hq_test(test_rotation_centre SOURCES test_rotation_centre.c LIBS hq_dynamics)
 # A model with other control surfaces (hq_model_with_surfaces) against the shipped Flying-V.
 hq_test(test_model_surfaces SOURCES test_model_surfaces.c LIBS hq_dynamics)
+# hq_aero_eval_zeroed (the scaled effectors' increments, shared lookups) bit for bit against separate evaluations.
+hq_test(test_aero_zeroed SOURCES test_aero_zeroed.c LIBS hq_dynamics)
