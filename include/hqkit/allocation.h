@@ -153,7 +153,9 @@ typedef struct {
   double wv[HQ_ALLOC_NAXES];              /* axis weights (0: 1 / the largest |B| of the axis over
                                            * the law's effectors, the axes scaled to order one) */
   double gamma;                           /* 0: HQ_ALLOCATION_LAW_GAMMA */
-  double dt;                              /* rate-limit horizon, s (0: position limits only) */
+  double dt;                              /* rate-limit horizon, s (0: position limits only). The box is
+                                           * about the actuator's position: for actuators with lag (second
+                                           * order) it throttles them; leave their rates to the actuators */
   int rpi;                                /* 1: the redistributed pseudo-inverse instead of WLS */
 } hq_allocation_law_params;
 

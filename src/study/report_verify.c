@@ -90,7 +90,8 @@ hq_status hq_report_write_verify_markdown(FILE *f, const hq_report *rep)
   fprintf(f, "Every manoeuvre of the study re-flown, nonlinear, at every condition with every dataset, on the model "
              "with each layout's surfaces (both sides, their derivative tables from the lattice, the dataset's "
              "calibration, stops at %.0f deg) in place of the effectors the regions replace, through the run-time "
-             "allocation (%s over the layout's surfaces, B at each run's trim, rate limits over the step; axis weights "
+             "allocation (%s over the layout's surfaces within their stops, B at each run's trim, the rates held by the "
+             "actuators; axis weights "
              "roll %g, pitch %g, yaw %g on each axis scaled by its largest |B|). The layouts are those sized against "
              "both datasets' cases at once (sizing.md).\n\n", a->sizing.limit * DEG,
           a->sizing.allocation_rpi ? "the redistributed pseudo-inverse" : "weighted least squares with an active set",

@@ -236,7 +236,12 @@ hq_status hq_study_verify_fly(const hq_analysis *a, const hq_study *s, hq_study_
     if ((st = hq_allocation_law_params_init(&p, &ac, tr->x, tr->u, d))) goto done;
     p.neffectors = L->neffectors;
     for (int k = 0; k < L->neffectors; k++) p.effector[k] = L->effector[k];
-    p.dt = a->manoeuvres[c->manoeuvre].settings.dt;
+    /* position limits only: the model's actuators hold the rate limits. A rate box about the
+     * actuator's position (dt > 0) would keep a lagging second-order actuator's command within
+     * rate * dt of where it is, slowing it to about a third of its rate: on the Flying-V the
+     * method's bank and sideslip loops then limit-cycle and diverge (steady-heading sideslip at
+     * M 0.6: bank off by 12 deg with the box, held within 0.7 deg without) */
+    p.dt = 0;
     p.rpi = a->sizing.allocation_rpi;
     /* each axis scaled to order one by its largest |B| over the layout, times the study's weight */
     for (int ax = 0; ax < HQ_ALLOC_NAXES; ax++) {

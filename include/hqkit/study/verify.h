@@ -15,7 +15,7 @@
  * the tables: pitch alike on both sides, roll opposite, yaw moving both rudders the same way.
  *
  * Each run: the aircraft trimmed with that mixing, B (Cl, Cm, Cn per rad of every layout surface)
- * taken there, the allocation law (WLS, rate limits over the manoeuvre's step) put in the control
+ * taken there, the allocation law (WLS within the stops; the actuators hold the rates) put in the control
  * slot over the layout's surfaces, the aircraft trimmed again through it, and the manoeuvre flown
  * with the offline pilot as the study flies it. A layout that fails a manoeuvre is reported as
  * failing, with its first failed check. */
