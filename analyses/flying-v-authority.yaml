@@ -50,10 +50,14 @@
 #   so the shorter time is not justified; a step of 0.02 s would change one factor by 78 % (the
 #   steady-heading sideslip's aileron at M 0.30 MTOW).
 # - The failed engine: engine 1 (the left; the model is symmetric, so the right gives the mirror).
+# - The drag rudder (method.md section 8: "opened to about 30 deg, superposed on the rudder"; the
+#   published outcome's "rudder within +-30 deg plus the drag rudder at about 30 deg (one engine
+#   out)"): opened to 30 deg over 1 s when the engine fails, on the side that opposes its yaw, in
+#   both one-engine-inoperative cases; the rudder's needs there are what is left.
 # - The search: factors up to 8 (8 times the data's effectiveness), bisected to 0.2 % of k.
 # - Lowest trimmable speed (level flight at sea level, every configuration flown): reported in
 #   the HQ-Level report (the approach and rotation manoeuvres find their own from their condition).
-# - Sizing (issue 11, under way; analyses/README.md `sizing:`): the method's discretisation of the
+# - Sizing (analyses/README.md `sizing:`): the method's discretisation of the
 #   outer wing's trailing edge (method.md section 8: 8 parts of 2.8 % b = 1.82 m from the tip at
 #   y 32 m inboard, hinges at x/c 0.95, 0.85, 0.75, 0.65), sized against the needs of the elevator
 #   and aileron searches above (each within the travel its control used, at most 25 deg; a roll
@@ -62,8 +66,8 @@
 #   aileron for 15 deg (method.md section 8). The winglet rudder over the whole winglet (6.52 m
 #   along it) with hinges x/c 0.8 to 0.5, from the rudder searches (one engine out, the sideslip),
 #   k_rudder on rans-calibrated; the method keeps its span and varies the hinge. The flap and the
-#   drag rudder are not sized here, and no layout is re-flown: the layouts are the sizing's answer
-#   to the needs, not yet verified in flight.
+#   drag rudder are not sized (the method fixes them); the layouts are re-flown in
+#   flying-v-sizing.yaml.
 hqkit_analysis: 1
 name: flying-v-authority
 description: Flying-V (hqkit representative model) sizing manoeuvres and minimum control authority at the eight conditions of method.md section 3, forw0 (MLW_forw0, MTOW_forw0), vlm and rans-calibrated, flap 40 deg (MLW) / 20 deg (MTOW) at sea level
@@ -80,6 +84,7 @@ manoeuvre_settings:
   dt: 0.01 s
   settle: 60 s
   failed_engine: 1
+  drag_rudder: {input: drag_rudder, deflection: 30 deg}
   authority: {k_max: 8, tolerance: 0.002}
 manoeuvres:
   - {name: trim-margin, authority: [elevator]}

@@ -33,6 +33,7 @@ manoeuvre_settings:
   dt: 0.01 s
   settle: 60 s
   failed_engine: 1
+  drag_rudder: {input: drag_rudder, deflection: 30 deg}
   authority: {k_max: 8, tolerance: 0.002}
 manoeuvres:
   - {name: trim-margin, authority: [elevator]}

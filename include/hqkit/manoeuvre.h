@@ -157,6 +157,10 @@ typedef struct {
   double dt;                  /* s, the integration step (RK4) */
   double settle;              /* s, the duration of a steady manoeuvre */
   int failed_engine;          /* 0-based: the engine that fails in the one-engine-inoperative cases */
+  char drag_rudder[HQ_NAME_MAX]; /* the input opened when the engine fails ("": none), spec/method.md
+                                 section 8: a split drag rudder superposed on the rudder */
+  double drag_rudder_deflection; /* rad, > 0: opened to this on the side whose yaw opposes the failed
+                                 engine's, over 1 s from the failure; 0: not opened */
 } hq_manoeuvre_settings;
 
 /* aileron, rudder, elevator, throttle; the method's gains; the loop defaults of hq_pilot_add_loop

@@ -28,6 +28,40 @@ hq_status hq_manoeuvre_crosswind_sideslip(const hq_manoeuvre_setup *c, double *b
   return HQ_OK;
 }
 
+/* The drag rudder opened when engine e fails (over 1 s), on the side whose yawing moment opposes
+ * the failure's: the engine at y_e along x loses N = -y_e T, so the aircraft yaws by +y_e T, and
+ * the input's sign is the one whose Cn (at the trim, the input's effectors moved by their mixing)
+ * is of the other sign. */
+static hq_status open_drag_rudder(const hq_manoeuvre_setup *c, int e, hq_manoeuvre_plan *p, hq_diag *d)
+{
+  const hq_aircraft *ac = c->ac;
+  const hq_model *m = ac->model;
+  int in = hq_model_input(m, c->set->drag_rudder);
+  if (in < 0)
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "drag rudder: model '%s' has no input '%s'", m->name, c->set->drag_rudder);
+  hq_air air;
+  const double *x = c->x0;
+  hq_status s = hq_air_data(m, x[HQ_X_VT], x[HQ_X_ALPHA], x[HQ_X_BETA], x[HQ_X_ALT], x[HQ_X_P], x[HQ_X_Q], x[HQ_X_R], &air,
+                            NULL);
+  if (s) return hq_diag_set(d, s, NULL, 0, 0, "drag rudder: no air data at the trim");
+  double u0[HQ_AC_MAX_EFFECTORS] = {0}, u1[HQ_AC_MAX_EFFECTORS] = {0}, h = 1 * DEG;
+  int moved = 0;
+  for (int k = 0; k < m->neffectors; k++)
+    for (int j = 0; j < m->effectors[k].ninputs; j++)
+      if (m->effectors[k].input[j] == in) u1[k] += m->effectors[k].gain[j] * h, moved = 1;
+  hq_aero_result r0, r1;
+  if (!moved || hq_aircraft_aero_eval(ac, &air, u0, &r0) || hq_aircraft_aero_eval(ac, &air, u1, &r1) ||
+      !(fabs(r1.coeff[HQ_CN] - r0.coeff[HQ_CN]) > 0))
+    return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "drag rudder: input '%s' makes no yawing moment", c->set->drag_rudder);
+  double dcn = r1.coeff[HQ_CN] - r0.coeff[HQ_CN], ye = m->engines[e].position[1];
+  double sign = (ye > 0 ? -1.0 : 1.0) * (dcn > 0 ? 1.0 : -1.0);
+  if (p->ninputs >= (int)(sizeof p->in / sizeof p->in[0]))
+    return hq_diag_set(d, HQ_EINTERNAL, NULL, 0, 0, "drag rudder: no room for its schedule");
+  p->in[p->ninputs++] = (hq_sim_input){.input = in, .shape = HQ_SIM_RAMP, .start = 1.0,
+                                       .amplitude = sign * c->set->drag_rudder_deflection, .width = 1.0};
+  return HQ_OK;
+}
+
 hq_status hq_manoeuvre_steady_heading_plan(const hq_manoeuvre_setup *c, double beta, double tol_rel, double tol_abs,
                                            int engine_fails, hq_manoeuvre_plan *p, hq_diag *d)
 {
@@ -41,6 +75,7 @@ hq_status hq_manoeuvre_steady_heading_plan(const hq_manoeuvre_setup *c, double b
       return hq_diag_set(d, HQ_EUSAGE, NULL, 0, 0, "one engine inoperative: engine %d is not a running engine of '%s'",
                          e + 1, c->ac->model->name);
     p->ev[p->nevents++] = (hq_sim_event){.kind = HQ_SIM_ENGINE_FAIL, .time = 1.0, .engine = e};
+    if (c->set->drag_rudder_deflection > 0 && (s = open_drag_rudder(c, e, p, d))) return s;
   }
   if ((s = hq_manoeuvre_add_loop(c, HQ_PILOT_SIDESLIP, c->x0[HQ_X_BETA], &p->pilot, d)) ||
       (s = hq_manoeuvre_add_loop(c, HQ_PILOT_BANK, c->x0[HQ_X_PHI], &p->pilot, d)) ||

@@ -154,7 +154,21 @@ static hq_status read_settings(const hq_yread *r, hq_analysis *a, hq_ynode *n)
       return hq_ynode_error(r->doc, x, r->d, "failed_engine: an engine number from 1 to %d", m->nengines);
     s->failed_engine = (int)e - 1;
   }
-  static const char *const keys[] = {"inputs", "gains", "authority", "dt", "settle", "failed_engine", NULL};
+  if ((x = hq_ynode_get(n, "drag_rudder"))) { /* {input: NAME, deflection: ANGLE} */
+    if ((st = hq_yread_expect(r, x, HQ_YNODE_MAPPING, "drag_rudder")) ||
+        (st = hq_yread_key_name(r, x, "input", 1, s->drag_rudder, sizeof s->drag_rudder)) ||
+        (st = hq_yread_key_quantity(r, x, "deflection", HQ_DIM_ANGLE, 1, &s->drag_rudder_deflection)))
+      return st;
+    if (hq_model_input(m, s->drag_rudder) < 0)
+      return hq_ynode_error(r->doc, hq_ynode_get(x, "input"), r->d, "drag_rudder: the model has no input '%s'",
+                            s->drag_rudder);
+    if (!(s->drag_rudder_deflection > 0 && s->drag_rudder_deflection < M_PI / 2))
+      return hq_ynode_error(r->doc, hq_ynode_get(x, "deflection"), r->d, "drag_rudder: deflection must be above 0 and "
+                            "below 90 deg");
+    static const char *const dkeys[] = {"input", "deflection", NULL};
+    if ((st = hq_ynode_check_keys(r->doc, x, "drag_rudder", dkeys, r->d))) return st;
+  }
+  static const char *const keys[] = {"inputs", "gains", "authority", "dt", "settle", "failed_engine", "drag_rudder", NULL};
   return hq_ynode_check_keys(r->doc, n, "manoeuvre_settings", keys, r->d);
 }
 

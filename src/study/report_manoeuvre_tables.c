@@ -40,6 +40,12 @@ static void write_intro(FILE *f, const hq_analysis *a, const hq_study *s, int ht
            st->gains.kp_sideslip * DEG, st->gains.kd_sideslip * DEG, st->kp_path, st->kd_path, st->kp_speed, st->kd_speed,
            st->heading_gain, st->dt, st->settle, st->failed_engine + 1, a->authority.tol, a->authority.k_max);
   hq_report_paragraph(f, html, text);
+  if (st->drag_rudder_deflection > 0) {
+    snprintf(text, sizeof text, "Drag rudder: %s opened to %.3g deg over 1 s when the engine fails, on the side whose "
+             "yaw opposes the failure's (spec/method.md section 8); the rudder's needs there are what is left.",
+             st->drag_rudder, st->drag_rudder_deflection * DEG);
+    hq_report_paragraph(f, html, text);
+  }
   for (int m = 0; m < a->nmanoeuvres; m++) { /* the manoeuvres with their own bank and sideslip gains */
     const hq_analysis_manoeuvre *e = &a->manoeuvres[m];
     if (!e->own_gains) continue;

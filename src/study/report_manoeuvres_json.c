@@ -56,6 +56,14 @@ static void settings_json(hq_json *j, const hq_analysis *a)
   hq_json_key(j, "dt"); hq_json_quantity(j, s->dt, "s");
   hq_json_key(j, "settle"); hq_json_quantity(j, s->settle, "s");
   hq_json_key(j, "failed_engine"); hq_json_int(j, s->failed_engine + 1);
+  hq_json_key(j, "drag_rudder");
+  if (s->drag_rudder_deflection > 0) {
+    hq_json_begin_object_inline(j);
+    hq_json_key(j, "input"); hq_json_string(j, s->drag_rudder);
+    hq_json_key(j, "deflection"); hq_json_quantity(j, s->drag_rudder_deflection * 180.0 / M_PI, "deg");
+    hq_json_end_object(j);
+  } else
+    hq_json_null(j);
   hq_json_key(j, "authority");
   hq_json_begin_object_inline(j);
   hq_json_key(j, "k_max"); hq_json_number(j, a->authority.k_max);

@@ -275,6 +275,45 @@ static void test_one_engine_inoperative_flying_v(void)
   } else {
     CHECK(0);
   }
+  /* with the drag rudder opened to 30 deg at the failure (method.md section 8): it opens on the side
+   * that opposes the failed left engine's yaw (drag_rudder > 0, the right one), the rudder needs
+   * less, and the settled deflections again equal the static trim's, now with the drag rudder held
+   * at 30 deg */
+  hq_manoeuvre_settings sd = s;
+  snprintf(sd.drag_rudder, sizeof sd.drag_rudder, "drag_rudder");
+  sd.drag_rudder_deflection = 30 * DEG;
+  hq_manoeuvre_setup cd = {&ac, r0.x, r0.u, &sd};
+  hq_manoeuvre_result rd;
+  hq_sim_history *hd = NULL;
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("one-engine-inoperative"), &cd, &rd, &hd, &d) == HQ_OK);
+  if (hd) {
+    CHECK(rd.met);
+    int kd = hq_model_effector(m, "drag_rudder"), kr = hq_model_effector(m, "rudder_left");
+    CHECK_ABS(last(hd, "drag_rudder"), 30 * DEG, 1e-9);
+    CHECK(fabs(last(hd, "rudder_left")) < fabs(last(h, "rudder_left")) - 1 * DEG);
+    ts.vt = rd.run.x[HQ_X_VT];
+    ts.beta = rd.run.x[HQ_X_BETA];
+    ts.gamma = hq_manoeuvre_gamma(rd.run.x);
+    ts.altitude = rd.run.x[HQ_X_ALT];
+    ts.u_fixed[hq_model_input(m, "drag_rudder")] = 30 * DEG;
+    if (trim_solve_target(&out, &ts, &rs) == HQ_OK) {
+      for (int e = 0; e < m->neffectors; e++)
+        CHECK_ABS(last(hd, m->effectors[e].name), rs.out.deflection[e], 0.1 * DEG);
+      printf("  with the drag rudder at %.1f deg: rudder %.3f deg (without: %.3f deg), static trim %.3f deg\n",
+             last(hd, "drag_rudder") / DEG, last(hd, "rudder_left") / DEG, last(h, "rudder_left") / DEG,
+             rs.out.deflection[kr] / DEG);
+      CHECK(kd >= 0);
+    } else {
+      CHECK(0);
+    }
+    hq_sim_history_free(hd);
+  } else {
+    CHECK(0);
+  }
+  /* a drag rudder the model does not have is refused */
+  snprintf(sd.drag_rudder, sizeof sd.drag_rudder, "spoiler");
+  CHECK(hq_manoeuvre_fly(hq_manoeuvre_find("one-engine-inoperative"), &cd, &rd, NULL, &d) == HQ_EUSAGE &&
+        strstr(d.message, "spoiler"));
   /* an aircraft with one engine has no such manoeuvre */
   hq_sim_history_free(h);
   hq_model_free(m);

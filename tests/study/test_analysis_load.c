@@ -110,6 +110,8 @@ int main(void)
   bad("manoeuvre_gain_alone.yaml", HQ_EINPUT, 9, 51, "give both");
   bad("manoeuvre_own_gain_key.yaml", HQ_EINPUT, 9, 38, "unknown key 'kp_roll' in manoeuvre coordinated-turn: gains");
   bad("manoeuvre_ki_speed.yaml", HQ_EINPUT, 10, 21, "ki_speed: a gain must not be negative");
+  bad("manoeuvre_drag_rudder_input.yaml", HQ_EINPUT, 9, 43, "no input 'spoiler'");
+  bad("manoeuvre_drag_rudder_deflection.yaml", HQ_EINPUT, 9, 63, "deflection must be above 0");
   bad("manoeuvre_key.yaml", HQ_EINPUT, 9, 26, "unknown key 'colour'");
   bad("manoeuvre_settings_key.yaml", HQ_EINPUT, 9, 22, "unknown key 'step'");
   bad("manoeuvre_condition.yaml", HQ_EINPUT, 9, 39, "no condition 'b'");
