@@ -93,32 +93,9 @@ hq_status hq_study_layout_plan_view(FILE *f, const hq_avl *g, const hq_study_siz
                                     const char *wing_case, const hq_study_sizing *zr, const hq_sizing_layout *rudder,
                                     const char *rudder_case, const char *title, hq_diag *d)
 {
-  hq_plot *p = hq_plot_alloc(960, 640);
-  if (!p) return hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
-  hq_status s = hq_plot_set_title(p, title);
-  if (!s) s = hq_plot_set_labels(p, "y, right [length unit of the .avl]", "x, aft [length unit of the .avl]");
-  if (!s) s = hq_plot_set_id(p, "layoutview");
-  hq_plot_set_equal_scale(p, 1);
-  hq_plot_set_yflip(p, 1);
-  /* the surfaces in outline */
-  for (int i = 0; !s && i < g->nsurface; i++) {
-    const hq_avl_surface *S = &g->surfaces[i];
-    int n = S->nsection;
-    if (n < 2) continue;
-    double *x = malloc((size_t)2 * n * sizeof *x), *y = malloc((size_t)2 * n * sizeof *y);
-    if (!x || !y) { free(x), free(y); s = HQ_ENOMEM; break; }
-    for (int k = 0; k < n; k++) {
-      x[k] = x[2 * n - 1 - k] = S->sections[k].xle[1];
-      y[k] = S->sections[k].xle[0];
-      y[2 * n - 1 - k] = S->sections[k].xle[0] + S->sections[k].chord;
-    }
-    s = hq_plot_polygon(p, i == 0 ? "planform" : NULL, x, y, 2 * n, 6, 0.08);
-    if (!s && S->ydup) {
-      for (int k = 0; k < 2 * n; k++) x[k] = 2 * S->ydupl - x[k];
-      s = hq_plot_polygon(p, NULL, x, y, 2 * n, 6, 0.08);
-    }
-    free(x), free(y);
-  }
+  hq_plot *p = NULL;
+  hq_status s = hq_study_plan_outline(g, title, "layoutview", 960, 640, &p, d);
+  if (s) return s;
   if (!s && wing) s = draw_region(p, g, zw, wing);
   if (!s && rudder && zr) s = draw_region(p, g, zr, rudder);
   if (!s && wing && wing_case) s = case_note(p, g, 0, "wing", wing_case);

@@ -40,21 +40,22 @@ static hq_status add_sides(hq_plot *p, const hq_avl_surface *S, const char *labe
   return hq_plot_polygon(p, NULL, x, y, n, color, opacity);
 }
 
-hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_diag *d)
+hq_status hq_study_plan_outline(const hq_avl *g, const char *title, const char *id, int width, int height, hq_plot **out,
+                                hq_diag *d)
 {
+  *out = NULL;
   int maxsec = 0;
   for (int i = 0; i < g->nsurface; i++)
     if (g->surfaces[i].nsection > maxsec) maxsec = g->surfaces[i].nsection;
   if (g->nsurface == 0 || maxsec < 2) return hq_diag_set(d, HQ_EINPUT, NULL, 0, 0, "plan view: the geometry has no surface with two sections");
-  hq_plot *p = hq_plot_alloc(760, 560);
+  hq_plot *p = hq_plot_alloc(width, height);
   double *x = malloc((size_t)(2 * maxsec) * sizeof *x), *y = malloc((size_t)(2 * maxsec) * sizeof *y);
-  int *labelled = calloc((size_t)g->ncontrol + 1, sizeof *labelled);
   hq_status s = HQ_OK;
-  if (!p || !x || !y || !labelled) s = hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!p || !x || !y) s = HQ_ENOMEM;
   if (!s) {
     s = hq_plot_set_title(p, title); /* the setters copy their text: out of memory is possible */
     if (!s) s = hq_plot_set_labels(p, "y, right [length unit of the .avl]", "x, aft [length unit of the .avl]");
-    if (!s) s = hq_plot_set_id(p, "planview");
+    if (!s) s = hq_plot_set_id(p, id);
     hq_plot_set_equal_scale(p, 1);
     hq_plot_set_yflip(p, 1);
   }
@@ -72,6 +73,27 @@ hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_dia
     }
     s = add_sides(p, S, S->name, &one, x, y, 2 * n, surface_color(i), 0.08);
   }
+  free(x);
+  free(y);
+  if (s) {
+    hq_plot_free(p);
+    return s == HQ_ENOMEM ? hq_diag_set(d, s, NULL, 0, 0, "out of memory") : s;
+  }
+  *out = p;
+  return HQ_OK;
+}
+
+hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_diag *d)
+{
+  hq_plot *p = NULL;
+  hq_status s = hq_study_plan_outline(g, title, "planview", 760, 560, &p, d);
+  if (s) return s;
+  int maxsec = 0;
+  for (int i = 0; i < g->nsurface; i++)
+    if (g->surfaces[i].nsection > maxsec) maxsec = g->surfaces[i].nsection;
+  double *x = malloc((size_t)(2 * maxsec) * sizeof *x), *y = malloc((size_t)(2 * maxsec) * sizeof *y);
+  int *labelled = calloc((size_t)g->ncontrol + 1, sizeof *labelled);
+  if (!x || !y || !labelled) s = HQ_ENOMEM;
   for (int q = 0; !s && q < g->ncontrol; q++)
     for (int i = 0; !s && i < g->nsurface; i++) {
       const hq_avl_surface *S = &g->surfaces[i];

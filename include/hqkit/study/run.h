@@ -189,6 +189,11 @@ hq_status hq_study_write_reports(const hq_analysis *a, const hq_study *s, const 
  * per surface side and per control run per side, legend by surface and control name,
  * equal scales on both axes, nose up. */
 hq_status hq_study_plan_view(FILE *f, const hq_avl *g, const char *title, hq_diag *d);
+struct hq_plot;
+/* The plot of a plan view with the geometry's surfaces drawn in outline (named in the legend),
+ * for the caller to add to and write (plan_view.c; *out to hq_plot_free). */
+hq_status hq_study_plan_outline(const hq_avl *g, const char *title, const char *id, int width, int height,
+                                struct hq_plot **out, hq_diag *d);
 /* Plan view of a sized layout (layout_view.c): the geometry in outline, the wing region's and the
  * rudder region's surfaces (either may be NULL) coloured by function, each labelled with its span,
  * hinge and the region's critical case (the text given). */
