@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The sized layouts re-flown (tests/study/data/verify_small.yaml: sizing_small.yaml with
- * `replaces:` and `verify: true`). Every cell is re-flown with each layout and each run is a
- * verdict or a reason; a failing run names its first failed check; no surface passes the sizing
- * limit. Each layout's model has its surfaces in place of the replaced effectors, and their
+/* The sized layouts re-flown (tests/study/data/verify_small.yaml: sizing_small.yaml with the
+ * steady-heading sideslip, `replaces:` and `verify: true`). Every cell is re-flown with each layout
+ * and each run is a verdict or a reason; a failing run names its first failed check; no surface
+ * passes the sizing limit; the steady manoeuvres the model's own surfaces meet are met with each
+ * layout. Each layout's model has its surfaces in place of the replaced effectors, and their
  * effect on Cm, Cl and Cn matches, by a route written here, the lattice over each surface's own
  * span and hinge (one region, not the study's parts) with the pair deflected alike or opposite,
  * times the dataset's calibration, at a grid point of the tables (alpha 4 deg, M 0.6). */
@@ -134,6 +135,18 @@ int main(void)
   }
   /* the pull-up at M 0.6 is not met with the model's own surfaces either: reported, not hidden */
   CHECK(failing > 0);
+  /* closed loop through the allocation: the steady manoeuvres the model's own surfaces meet are met
+   * with every layout too (the layouts are sized for them; a rate box about the second-order
+   * actuators' positions once made the method's loops diverge here) */
+  for (int i = 0; i < v->nruns; i++) {
+    const hq_study_verify_run *r = &v->runs[i];
+    const hq_study_cell *c = &s.cells[r->cell];
+    const char *name = a->manoeuvres[c->manoeuvre].type->name;
+    if (!v->layout[r->layout].ready || !c->flown || !c->result.met) continue;
+    if (strcmp(name, "steady-heading-sideslip") && strcmp(name, "one-engine-inoperative")) continue;
+    CHECK(r->flown && r->result.met);
+    if (!(r->flown && r->result.met)) fprintf(stderr, "  %s with layout %d: not met\n", name, r->layout);
+  }
   hq_avl_free(g);
   hq_study_free(&s);
   hq_analysis_free(a);

@@ -1,4 +1,5 @@
-# A small sizing study for the tests (test_study_sizing.c): the Flying-V at M 0.6 with both
+# A small verification study for the tests (test_study_verify.c: sizing_small.yaml with the
+# steady-heading sideslip, `replaces:` and `verify: true`). From sizing_small.yaml: the Flying-V at M 0.6 with both
 # datasets, the trim margin and the pull-up with their elevator searches, bank-to-bank with its
 # aileron search, one engine out with its rudder search, a coarse search tolerance; the method's
 # region (8 parts of 2.8 % b from the tip, hinges x/c 0.95 to 0.65) and the winglet's rudder
@@ -17,6 +18,7 @@ manoeuvres:
   - {name: pull-up, authority: [elevator]}
   - {name: bank-to-bank, authority: [aileron]}
   - {name: one-engine-inoperative, authority: [rudder]}
+  - {name: steady-heading-sideslip, authority: [rudder, aileron]}
 conditions:
   - {name: M 0.60 MTOW, mach: 0.6, altitude: 7650 m, mass_case: MTOW_forw0}
 sizing:
