@@ -18,7 +18,8 @@ option(HQ_BUILD_TESTS "Build the test suite" ON)
 include(GNUInstallDirs)
 include(cmake/HqModule.cmake)
 
-# --- dependencies (Debian: libopenblas-dev liblapacke-dev libgsl-dev libyaml-dev) ---
+# --- dependencies (Debian: libopenblas-dev liblapacke-dev libgsl-dev libyaml-dev libsuitesparse-dev) ---
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 set(BLA_VENDOR OpenBLAS)
 find_package(LAPACK)
 if(NOT LAPACK_FOUND)
@@ -29,6 +30,8 @@ find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(CHOLMOD REQUIRED)  # cmake/FindCHOLMOD.cmake: the horizon allocation's sparse Cholesky
+include_directories(SYSTEM ${CHOLMOD_INCLUDE_DIR})
 
 add_compile_definitions(_XOPEN_SOURCE=700)  # POSIX (strdup, open_memstream) and M_PI
 # snprintf into fixed message buffers truncates on purpose: -Wformat-truncation (whose

@@ -55,6 +55,7 @@
 #define HQKIT_ALLOCATION_H
 
 #include "hqkit/dynamics.h"
+#include "hqkit/allocation/horizon.h" /* allocation over a whole manoeuvre (CHOLMOD) */
 
 #ifdef __cplusplus
 extern "C" {
