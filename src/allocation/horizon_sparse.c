@@ -1,13 +1,21 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The horizon allocation's Newton matrix factorised by CHOLMOD (SuiteSparse): the upper
- * triangle of the block-tridiagonal matrix in compressed columns, its pattern analysed once
- * (natural ordering, no postordering: the matrix is banded with bandwidth 2 m - 1 and its
- * factor fills only the band; a fill-reducing ordering would gain nothing and would make
- * cholmod_factorize permute a copy of the matrix at every call), a simplicial LDL'
- * factorisation refactorised in place, and cholmod_solve2 into dense workspaces kept from the
- * first solve. With natural ordering and the upper triangle (stype > 0) cholmod_factorize uses
- * the matrix as it is: nothing is allocated after hq_horizon_sparse_alloc. */
+/* The horizon allocation's KKT system (horizon_internal.h) factorised by CHOLMOD (SuiteSparse,
+ * T. A. Davis; "Direct methods for sparse linear systems", SIAM 2006, ch. 4 and 6): the upper
+ * triangle in compressed columns, its pattern analysed once, a simplicial LDL' refactorised in
+ * place at each interior-point iteration, cholmod_solve2 into dense workspaces kept from the
+ * first solve.
+ *
+ * Natural ordering, no postordering: the system is banded (bandwidth about 3 m in the order of
+ * horizon_internal.h), its factor fills only the band, and that order is the one in which a
+ * quasi-definite LDL' without pivoting is safe (each step's deflections first); a fill-reducing
+ * order might put a multiplier first, whose pivot -1 is small against the rest, and would make
+ * cholmod_factorize permute a copy at every call. Simplicial and not supernodal because the
+ * supernodal factorisation is LL' only, and the matrix is indefinite. With natural ordering and
+ * the upper triangle (stype > 0), cholmod_factorize reads the matrix as it is and cholmod_solve2
+ * reuses its workspaces: nothing is allocated after hq_horizon_sparse_alloc (tests/allocation
+ * counts SuiteSparse's allocations to check it). */
 #include <cholmod.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,27 +25,31 @@ typedef struct {
   hq_horizon_kkt base;
   int N, m, n;
   cholmod_common c;
-  cholmod_sparse *A;   /* upper triangle; column j = k m + c: row (k-1) m + c (k >= 1), rows k m .. k m + c */
+  cholmod_sparse *A; /* upper triangle, column by column in the order of horizon_internal.h */
   cholmod_factor *L;
   cholmod_dense *b, *x, *y, *e;
 } sparse_kkt;
 
-static hq_status sparse_factor(hq_horizon_kkt *kk, const double *D, const double *e, hq_diag *d)
+static hq_status sparse_factor(hq_horizon_kkt *kk, const double *hd, const double *hy, const double *cm, hq_diag *d)
 {
   sparse_kkt *k = (sparse_kkt *)kk;
   const int N = k->N, m = k->m;
   double *ax = k->A->x;
   size_t q = 0;
-  for (int s = 0; s < N; s++)
-    for (int c = 0; c < m; c++) {
-      if (s > 0) ax[q++] = e[(size_t)(s - 1) * m + c];
-      const double *Ds = D + (size_t)s * m * m;
-      for (int r = 0; r <= c; r++) ax[q++] = Ds[r * m + c];
+  for (int s = 0; s < N; s++) {
+    for (int a = 0; a < HQ_ALLOC_NAXES; a++) ax[q++] = -1;
+    for (int i = 0; i < m; i++) {
+      for (int a = 0; a < HQ_ALLOC_NAXES; a++) ax[q++] = cm[a * m + i];
+      ax[q++] = hd[(size_t)s * m + i];
     }
+    for (int i = 0; i < m; i++) {
+      if (s > 0) ax[q++] = -1, ax[q++] = 1; /* u_k-1,i and u_k,i */
+      ax[q++] = s > 0 ? -hy[(size_t)s * m + i] : -1;
+    }
+  }
   if (!cholmod_factorize(k->A, k->L, &k->c) || k->c.status != CHOLMOD_OK || k->L->minor < k->L->n)
-    return hq_diag_set(d, HQ_ENUMERIC, NULL, 0, 0,
-                       "horizon allocation: CHOLMOD factorisation failed (status %d, column %d of %d not positive definite)",
-                       k->c.status, (int)k->L->minor, k->n);
+    return hq_diag_set(d, HQ_ENUMERIC, NULL, 0, 0, "horizon allocation: CHOLMOD LDL' failed (status %d, pivot %d of %d)", k->c.status,
+                       (int)k->L->minor, k->n);
   return HQ_OK;
 }
 
@@ -72,40 +84,55 @@ hq_horizon_kkt *hq_horizon_sparse_alloc(int N, int m, hq_diag *d)
   sparse_kkt *k = calloc(1, sizeof *k);
   if (!k) { hq_diag_set(d, HQ_ENOMEM, NULL, 0, 0, "horizon allocation: out of memory"); return NULL; }
   k->base.ops = &sparse_ops;
-  k->N = N, k->m = m, k->n = N * m;
+  const int b = 2 * m + HQ_ALLOC_NAXES;
+  k->N = N, k->m = m, k->n = N * b;
   cholmod_start(&k->c);
-  k->c.print = 0;                          /* failures are reported through hq_diag */
+  k->c.print = 0; /* failures are reported through hq_diag */
   k->c.nmethods = 1;
   k->c.method[0].ordering = CHOLMOD_NATURAL;
   k->c.postorder = 0;
   k->c.supernodal = CHOLMOD_SIMPLICIAL;
+  k->c.final_ll = 0;
   k->c.final_asis = 1;
-  const size_t n = (size_t)k->n, nnz = (size_t)N * (size_t)m * (size_t)(m + 1) / 2 + (size_t)(N - 1) * (size_t)m;
+  const size_t n = (size_t)k->n;
+  const size_t nnz = (size_t)N * m * 2 + (size_t)(N - 1) * m * 2 + (size_t)N * HQ_ALLOC_NAXES * (size_t)(m + 1);
   k->A = cholmod_allocate_sparse(n, n, nnz, 1, 1, 1, CHOLMOD_REAL, &k->c);
   k->b = cholmod_zeros(n, 1, CHOLMOD_REAL, &k->c);
   if (!k->A || !k->b) goto fail;
   int *ap = k->A->p, *ai = k->A->i;
   size_t q = 0;
-  for (int s = 0; s < N; s++)
-    for (int c = 0; c < m; c++) {
-      ap[s * m + c] = (int)q;
-      if (s > 0) ai[q++] = (s - 1) * m + c;
-      for (int r = 0; r <= c; r++) ai[q++] = s * m + r;
+  for (int s = 0; s < N; s++) {
+    for (int a = 0; a < HQ_ALLOC_NAXES; a++) {
+      ap[s * b + a] = (int)q;
+      ai[q++] = s * b + a;
     }
+    for (int i = 0; i < m; i++) {
+      ap[s * b + HQ_ALLOC_NAXES + i] = (int)q;
+      for (int a = 0; a < HQ_ALLOC_NAXES; a++) ai[q++] = s * b + a;
+      ai[q++] = s * b + HQ_ALLOC_NAXES + i;
+    }
+    for (int i = 0; i < m; i++) {
+      ap[s * b + HQ_ALLOC_NAXES + m + i] = (int)q;
+      if (s > 0) ai[q++] = (s - 1) * b + HQ_ALLOC_NAXES + i, ai[q++] = s * b + HQ_ALLOC_NAXES + i;
+      ai[q++] = s * b + HQ_ALLOC_NAXES + m + i;
+    }
+  }
   ap[n] = (int)q;
   k->L = cholmod_analyze(k->A, &k->c);
   if (!k->L) goto fail;
-  /* a first factorisation (of the identity's pattern-complete stand-in) and solve, so that the
-   * factor's values and the solve's workspaces exist before the first iteration */
-  double *D = calloc((size_t)N * m * m, sizeof *D), *e = calloc(n, sizeof *e), *r = calloc(n, sizeof *r);
+  /* a first factorisation and solve (of a quasi-definite stand-in with the whole pattern), so
+   * that the factor's values and the solve's workspaces exist before the first iteration */
+  double *hd = malloc((size_t)N * m * sizeof *hd), *he = malloc((size_t)N * m * sizeof *he), *r = malloc(n * sizeof *r);
+  double cm[HQ_ALLOC_NAXES * HQ_ALLOC_MAX];
   hq_status st = HQ_ENOMEM;
-  if (D && e && r) {
-    for (size_t j = 0; j < n; j++) D[j * m + j % (size_t)m] = 4, r[j] = 1;
-    for (size_t j = 0; j + m < n; j++) e[j] = -1;
-    st = sparse_factor(&k->base, D, e, d);
+  if (hd && he && r) {
+    for (int j = 0; j < N * m; j++) hd[j] = 2, he[j] = 1;
+    for (int j = 0; j < HQ_ALLOC_NAXES * m; j++) cm[j] = 0.5;
+    for (size_t j = 0; j < n; j++) r[j] = 1;
+    st = sparse_factor(&k->base, hd, he, cm, d);
     if (!st) st = sparse_solve(&k->base, r, d);
   }
-  free(D), free(e), free(r);
+  free(hd), free(he), free(r);
   if (st == HQ_ENOMEM) goto fail;
   if (st) { sparse_free(&k->base); return NULL; }
   return &k->base;

@@ -53,7 +53,7 @@ extern "C" {
 
 enum { HQ_HORIZON_SPARSE = 0, HQ_HORIZON_DENSE = 1 }; /* the Newton matrix's factorisation */
 #define HQ_HORIZON_ITER_DEFAULT 100
-#define HQ_HORIZON_TOL_DEFAULT 1e-9
+#define HQ_HORIZON_TOL_DEFAULT 1e-10
 
 typedef struct {
   int N;                 /* time steps, >= 1 */
