@@ -2,10 +2,12 @@
 /* The horizon allocation against references, on random manoeuvres (horizon_cases.h: 3 axes, 4 to
  * 12 surfaces, demands within and beyond the attainable set, rate limits from slack to binding,
  * with and without the previous deflections, some with the smoothness term, gamma 1e2 to 1e6):
- *  1. the sparse route (CHOLMOD) against the dense one (LAPACK's pivoted LDL' of the same KKT
- *     system), 5 to 50 steps: both converge and agree within 1e-7 rad at every step;
+ *  1. the sparse route (CHOLMOD) against the dense one (LAPACK's Cholesky and pivoted LDL' of the
+ *     same systems), 5 to 50 steps: both converge and agree within 1e-7 rad at every step;
  *  2. both against an independent active-set solve in long double (horizon_reference.h), 3 to 8
- *     steps of 4 to 7 surfaces: within 1e-7 rad;
+ *     steps of 4 to 7 surfaces: within 1e-7 rad, where the reference finds its optimum (it stops
+ *     on dependent active constraints, and has been seen to end outside the bounds: those cases
+ *     are counted and skipped, most must compare);
  *  3. every answer within its stops and rate limits (1e-12 rad) and the costs equal (1e-9). */
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,7 +42,7 @@ int main(void)
 {
   enum { NROUTES = 300, NREF = 120 };
   double worst_routes = 0, worst_ref = 0, worst_feas = 0, worst_cost = 0;
-  int it_sum = 0, it_max = 0, nsolves = 0, ref_done = 0, binding = 0;
+  int it_sum = 0, it_max = 0, nsolves = 0, ref_done = 0, ref_failed = 0, binding = 0, pol_sum = 0;
   for (int n = 0; n < NROUTES + NREF; n++) {
     const int isref = n >= NROUTES;
     const int N = isref ? 3 + n % 6 : 5 + (n * 7) % 46, m = isref ? 4 + (n / 6) % 4 : 4 + n % 9;
@@ -71,13 +73,22 @@ int main(void)
     CHECK(dc <= 1e-9);
     worst_cost = fmax(worst_cost, dc);
     binding += is.max_rate_use > 1 - 1e-6;
-    it_sum += is.iterations + id.iterations, nsolves += 2;
+    it_sum += is.iterations + id.iterations, nsolves += 2, pol_sum += is.polishes + id.polishes;
     it_max = is.iterations > it_max ? is.iterations : it_max;
     it_max = id.iterations > it_max ? id.iterations : it_max;
     if (isref) {
       int it = horizon_reference(&c, with_uprev, ur);
-      CHECK(it >= 0);
-      if (it < 0) goto next;
+      if (it < 0) { /* the reference stopped (dependent active constraints): nothing to compare */
+        ref_failed++;
+        goto next;
+      }
+      const double rfe = feasibility(&c, with_uprev, ur);
+      if (rfe > 1e-9) { /* the reference's answer is not even feasible: its own failure, counted */
+        fprintf(stderr, "case %d (N %d, m %d, gamma %g): the reference's answer leaves the bounds by %.3g rad; skipped\n", n, N, m,
+                c.gamma, rfe);
+        ref_failed++;
+        goto next;
+      }
       ref_done++;
       double er = 0;
       for (int j = 0; j < N * m; j++) er = fmax(er, fmax(fabs(us[j] - ur[j]), fabs(ud[j] - ur[j])));
@@ -90,10 +101,12 @@ int main(void)
     hq_horizon_free(hs), hq_horizon_free(hd);
     horizon_case_free(&c);
   }
-  printf("sparse vs dense, %d cases: largest difference %.3g rad, cost %.3g (relative); vs the active set, %d cases: %.3g rad\n",
-         NROUTES + NREF, worst_routes, worst_cost, ref_done, worst_ref);
-  printf("feasibility %.3g rad; a rate limit met in %d cases; %.1f iterations (max %d)\n", worst_feas, binding,
-         (double)it_sum / nsolves, it_max);
+  printf("sparse vs dense, %d cases: largest difference %.3g rad, cost %.3g (relative); vs the active set, %d cases: %.3g rad"
+         " (%d where the reference stopped, skipped)\n",
+         NROUTES + NREF, worst_routes, worst_cost, ref_done, worst_ref, ref_failed);
+  printf("feasibility %.3g rad; a rate limit met in %d cases; %.1f ADMM iterations (max %d), %.2f polishes per solve\n", worst_feas,
+         binding, (double)it_sum / nsolves, it_max, (double)pol_sum / nsolves);
+  CHECK(ref_done >= NREF * 9 / 10); /* the reference compares most cases */
   CHECK(binding > (NROUTES + NREF) / 4);
   CHECK_DONE();
 }

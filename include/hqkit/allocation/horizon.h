@@ -13,35 +13,41 @@
  * hq_alloc_box is one), and shows which surfaces a manoeuvre drives to their stops or rates
  * however the allocation is done.
  *
- * Method: a primal-dual interior point (Mehrotra's predictor-corrector, as in S. J. Wright,
- * "Primal-dual interior-point methods", SIAM 1997, ch. 10, and J. Nocedal, S. J. Wright,
- * "Numerical optimization", 2nd ed., 2006, section 16.6) on the convex QP in the N m
- * deflections with the 4 N m - 2 m bounds as inequalities. An interior point and not an active
- * set because the matrix of its Newton step, H + G' (Z / S) G (H the Hessian, G the
- * constraints, Z / S the barrier weights), keeps one sparsity pattern whatever constraints are
- * active: block tridiagonal, dense m x m blocks on the diagonal (W_u^2 + gamma B' W_v^2 B plus
- * the weights of the box and rate bounds) and diagonal blocks beside it (the rate bounds and the
- * smoothness), so it is analysed once and only refactorised, and the method needs some 15 to
- * 40 iterations whatever N; an active set over N m variables changes its working set one
- * bound at a time, thousands of iterations for a long manoeuvre, and an ADMM / augmented
- * Lagrangian needs thousands of iterations for 1e-9 accuracy. Each iteration is one
- * factorisation and two solves (predictor and corrector).
+ * Method: ADMM with polishing, as in OSQP (B. Stellato, G. Banjac, P. Goulart, A. Bemporad,
+ * S. Boyd, "OSQP: an operator splitting solver for quadratic programs", Math. Prog. Comp. 12,
+ * 2020; S. Boyd et al., "Distributed optimization and statistical learning via the alternating
+ * direction method of multipliers", Found. Trends Mach. Learn. 3(1), 2011), on the QP in the
+ * N m deflections with the boxes and the rate differences as the constraint rows l <= A x <= h.
+ * The deflections are scaled to a unit Hessian diagonal, so the iteration does not depend on
+ * gamma. ADMM's matrix P + sigma I + rho A'A is block tridiagonal (dense m x m blocks on the
+ * diagonal, diagonal ones beside it) and fixed: it is factorised once (again only when rho is
+ * retuned, rarely), each iteration is one solve and vector updates. ADMM is stopped at a modest
+ * accuracy (tol, on its primal and dual residuals), and its active set gives an equality-
+ * constrained QP (the deflections on a stop eliminated, the rate bounds met as equalities) whose
+ * quasi-definite KKT system is solved directly, with iterative refinement: the polished point.
+ * It is accepted only when it is a KKT point of the whole problem (feasible to 1e-13 rad, its
+ * multipliers of the right signs), which makes it the optimum to rounding; otherwise the active
+ * set is corrected a few times and, failing that, ADMM goes on at a tighter tol; after three
+ * polishes a primal active-set method (J. Nocedal, S. J. Wright, "Numerical optimization", 2nd
+ * ed., 2006, algorithm 16.3) finishes from ADMM's iterate made feasible, with the same KKT
+ * system at each step (at gamma 1e5..1e6 ADMM is slow along the directions B cannot see, whose
+ * curvature is only W_u^2, and its active set can be far off there). An interior
+ * point needs a new factorisation at each of its iterations and, at gamma 1e5..1e6 with rate
+ * limits met, broke down on the ill-conditioned barrier terms (this branch's history); ADMM's
+ * factorisation is of a well-conditioned matrix and the accuracy comes from the polish.
  *
- * The Newton matrix is factorised by CHOLMOD (SuiteSparse, T. A. Davis): cholmod_analyze once
- * in hq_horizon_alloc (natural ordering: the matrix is already banded, bandwidth 2 m - 1, so
- * its Cholesky factor fills only the band; simplicial LDL', no BLAS), cholmod_factorize at each
- * iteration into the same factor, cholmod_solve2 into the same dense workspaces: no allocation
- * in hq_horizon_solve (tests/allocation counts SuiteSparse's allocations to prove it). The cost
- * is O(N m^2) per iteration; the dense route (HQ_HORIZON_DENSE: the same matrix assembled as a
- * dense N m x N m one and factorised by LAPACK dpotrf/dpotrs inside the same iteration, for the
- * tests and the benchmark) costs O((N m)^3) and (N m)^2 doubles.
+ * Both systems are factorised by CHOLMOD (SuiteSparse, T. A. Davis): analysed once in
+ * hq_horizon_alloc (natural ordering: the matrices are banded, their factors fill only the
+ * band), ADMM's by simplicial LL', the polishing system by simplicial LDL', into the same
+ * factors and dense workspaces at each solve: no allocation in hq_horizon_solve. The cost is
+ * O(N m^2) per ADMM iteration and O(N m^3) per factorisation; the dense route (HQ_HORIZON_DENSE:
+ * LAPACK dpotrf/dpotrs on the dense ADMM matrix, dsytrf/dsytrs on the dense KKT system, for the
+ * tests and the benchmark) costs O((N m)^2) per iteration and O((N m)^3) per factorisation.
  *
  * Limits: every surface needs umin < umax (a locked surface is no unknown: leave it out and
  * subtract its moments from v) and a rate limit > 0 (a large one is none); dt > 0; uprev, when
- * given, within the stops. The result is strictly feasible (the iterates stay inside the bounds,
- * to rounding: tests check 1e-12 rad); its accuracy is set by tol, the relative size of the
- * stopping residuals (tests/allocation measures the distance to hq_alloc_wls and to the dense
- * route). */
+ * given, within the stops. The polished result is on its stops exactly and within its rate
+ * limits to 1e-13 rad; tests/allocation compares it with an independent active-set solve. */
 #ifndef HQKIT_ALLOCATION_HORIZON_H
 #define HQKIT_ALLOCATION_HORIZON_H
 
@@ -51,9 +57,9 @@
 extern "C" {
 #endif
 
-enum { HQ_HORIZON_SPARSE = 0, HQ_HORIZON_DENSE = 1 }; /* the Newton matrix's factorisation */
-#define HQ_HORIZON_ITER_DEFAULT 100
-#define HQ_HORIZON_TOL_DEFAULT 1e-10
+enum { HQ_HORIZON_SPARSE = 0, HQ_HORIZON_DENSE = 1 }; /* the factorisations: CHOLMOD or LAPACK */
+#define HQ_HORIZON_ITER_DEFAULT 20000
+#define HQ_HORIZON_TOL_DEFAULT 1e-6
 
 typedef struct {
   int N;                 /* time steps, >= 1 */
@@ -70,15 +76,17 @@ typedef struct {
   const double *wu;      /* m: surface weights (NULL: 1) */
   double gamma;          /* weight of the moment error (0: HQ_ALLOC_GAMMA_DEFAULT) */
   double smooth;         /* weight of the steps' squared differences (0: none; >= 0) */
-  int max_iter;          /* interior-point iterations (0: HQ_HORIZON_ITER_DEFAULT) */
-  double tol;            /* relative stopping tolerance (0: HQ_HORIZON_TOL_DEFAULT) */
+  int max_iter;          /* ADMM iterations, at most (0: HQ_HORIZON_ITER_DEFAULT) */
+  double tol;            /* ADMM's residuals before the first polish (0: HQ_HORIZON_TOL_DEFAULT) */
 } hq_horizon_problem;
 
 typedef struct {
-  int iterations;        /* interior-point iterations (factorisations) */
-  int converged;         /* 1: the stopping test met */
+  int iterations;        /* ADMM iterations */
+  int factorisations;    /* of ADMM's matrix (1 + the changes of rho) */
+  int polishes;          /* polishing attempts plus the active-set method's steps */
+  int converged;         /* 1: polished, a KKT point of the problem */
   double cost;           /* the objective above at the solution */
-  double gap;            /* duality gap s'z at the solution (in the units of cost / 2) */
+  double kkt;            /* the polished point's largest stationarity or sign error (units of cost / 2 per rad) */
   double max_rate_use;   /* largest |u_k - u_{k-1}| / (rate dt) (1: on a rate limit) */
   double max_violation;  /* largest amount by which u leaves a bound, rad (0 to rounding) */
   double max_deflection; /* largest |u_k,i|, rad */
@@ -95,10 +103,10 @@ void hq_horizon_free(hq_horizon *h);
  * the bad input (N < 1, a non-finite value, rate <= 0, dt <= 0, umin >= umax, ...). */
 hq_status hq_horizon_check(const hq_horizon *h, const hq_horizon_problem *p, hq_diag *d);
 
-/* Solve (above). u (N x m, u[m k + i]) receives the deflection history. HQ_OK when the
- * stopping test was met; HQ_ENUMERIC when not within max_iter or a factorisation failed (u is
- * then the last iterate, strictly within the bounds); HQ_EUSAGE for a bad problem (u
- * untouched). info may be NULL. Deterministic; no allocation. */
+/* Solve (above). u (N x m, u[m k + i]) receives the deflection history. HQ_OK when polished;
+ * HQ_ENUMERIC when no polish was accepted within max_iter or a factorisation failed (u is then
+ * the last ADMM iterate, clipped to the stops, its rate limits met to about tol); HQ_EUSAGE for
+ * a bad problem (u untouched). info may be NULL. Deterministic; no allocation. */
 hq_status hq_horizon_solve(hq_horizon *h, const hq_horizon_problem *p, double *u, hq_horizon_info *info, hq_diag *d);
 
 #ifdef __cplusplus
