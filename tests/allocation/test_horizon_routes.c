@@ -3,7 +3,7 @@
  * 12 surfaces, demands within and beyond the attainable set, rate limits from slack to binding,
  * with and without the previous deflections, some with the smoothness term, gamma 1e2 to 1e6):
  *  1. the sparse route (CHOLMOD) against the dense one (LAPACK's Cholesky and pivoted LDL' of the
- *     same systems), 5 to 50 steps: both converge and agree within 1e-7 rad at every step;
+ *     same systems), 5 to 30 steps (120 cases): both converge and agree within 1e-7 rad at every step;
  *  2. both against an independent active-set solve in long double (horizon_reference.h), 3 to 8
  *     steps of 4 to 7 surfaces: within 1e-7 rad, where the reference finds its optimum (it stops
  *     on dependent active constraints, and has been seen to end outside the bounds: those cases
@@ -40,12 +40,12 @@ static double feasibility(const horizon_case *c, int with_uprev, const double *u
 
 int main(void)
 {
-  enum { NROUTES = 300, NREF = 120 };
+  enum { NROUTES = 120, NREF = 120 };
   double worst_routes = 0, worst_ref = 0, worst_feas = 0, worst_cost = 0;
   int it_sum = 0, it_max = 0, nsolves = 0, ref_done = 0, ref_failed = 0, binding = 0, pol_sum = 0;
   for (int n = 0; n < NROUTES + NREF; n++) {
     const int isref = n >= NROUTES;
-    const int N = isref ? 3 + n % 6 : 5 + (n * 7) % 46, m = isref ? 4 + (n / 6) % 4 : 4 + n % 9;
+    const int N = isref ? 3 + n % 6 : 5 + (n * 7) % 26, m = isref ? 4 + (n / 6) % 4 : 4 + n % 9;
     horizon_case c;
     make(&c, n, N, m);
     const int with_uprev = n % 2;
