@@ -164,11 +164,12 @@ hq_status hq_study_verify_prepare(const hq_analysis *a, const hq_study *s, hq_st
   v->nlayouts = HQ_VERIFY_MAX_LAYOUTS;
   for (int k = 0; k < v->nlayouts && !st; k++) {
     hq_study_layout *L = &v->layout[k];
-    snprintf(L->label, sizeof L->label, "%s", k == 0 ? "optimal" : "sequential (method)");
+    const char *label = k == 0 ? "optimal" : "sequential (method)";
+    snprintf(L->label, sizeof L->label, "%s", label);
     int wf = Pw && (k == 0 ? Pw->optimal_found : Pw->sequential_found);
     int rf = !zr || (Pr && (k == 0 ? Pr->optimal_found : Pr->sequential_found));
     if (!wf || !rf) {
-      snprintf(L->message, sizeof L->message, "no %s layout of the %s to fly", L->label,
+      snprintf(L->message, sizeof L->message, "no %s layout of the %s to fly", label,
                !wf ? "wing region" : "rudder region");
       continue;
     }
