@@ -6,3 +6,5 @@ hq_test(test_allocation_law SOURCES test_allocation_law.c LIBS hq_allocation hq_
 hq_test(test_horizon_routes SOURCES test_horizon_routes.c LIBS hq_allocation)
 hq_test(test_horizon_bad_input SOURCES test_horizon_bad_input.c LIBS hq_allocation)
 hq_test(test_horizon_wls SOURCES test_horizon_wls.c LIBS hq_allocation)
+# The horizon optimum never above a causal per-step allocator under the same limits (a lower bound).
+hq_test(test_horizon_lower_bound SOURCES test_horizon_lower_bound.c LIBS hq_allocation)
