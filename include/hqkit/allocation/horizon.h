@@ -39,7 +39,10 @@
  * Both systems are factorised by CHOLMOD (SuiteSparse, T. A. Davis): analysed once in
  * hq_horizon_alloc (natural ordering: the matrices are banded, their factors fill only the
  * band), ADMM's by simplicial LL', the polishing system by simplicial LDL', into the same
- * factors and dense workspaces at each solve: no allocation in hq_horizon_solve. The cost is
+ * factors and dense workspaces at each solve: hqkit's own code allocates nothing in
+ * hq_horizon_solve, the dense route nothing at all, but CHOLMOD's numeric factorisations allocate
+ * their own temporaries (about 4000 calls per solve in tests/allocation/test_horizon_no_alloc.c).
+ * The cost is
  * O(N m^2) per ADMM iteration and O(N m^3) per factorisation; the dense route (HQ_HORIZON_DENSE:
  * LAPACK dpotrf/dpotrs on the dense ADMM matrix, dsytrf/dsytrs on the dense KKT system, for the
  * tests and the benchmark) costs O((N m)^2) per iteration and O((N m)^3) per factorisation.
