@@ -79,6 +79,60 @@ static hq_status parse_error(reader *r)
 /* Parse one node whose first event is ev (already taken); returns NULL on error. */
 static hq_ynode *parse_node(reader *r, yaml_event_t *ev);
 
+/* The keys of one mapping seen so far, for the duplicate check in time linear in their number: an
+ * open-addressing set of indices into the mapping's keys (FNV-1a of the text), kept at most half
+ * full; small mappings use a plain scan and no set. */
+typedef struct {
+  int *slot;         /* index + 1, 0: empty */
+  size_t cap;
+} key_set;
+
+static size_t key_hash(const char *t)
+{
+  size_t h = (size_t)1469598103934665603ull;
+  for (; *t; t++) h = (h ^ (unsigned char)*t) * (size_t)1099511628211ull;
+  return h;
+}
+
+/* The index of a key equal to text among the mapping's first n keys, or -1. */
+static int key_find(const key_set *ks, const hq_ynode *m, int n, const char *text)
+{
+  if (!ks->cap) {
+    for (int i = 0; i < n; i++)
+      if (strcmp(m->keys[i]->text, text) == 0) return i;
+    return -1;
+  }
+  for (size_t h = key_hash(text) & (ks->cap - 1);; h = (h + 1) & (ks->cap - 1)) {
+    int i = ks->slot[h] - 1;
+    if (i < 0) return -1;
+    if (strcmp(m->keys[i]->text, text) == 0) return i;
+  }
+}
+
+/* Make room for key index k of mapping m (its first k keys are in the set when it exists); 0, or -1
+ * out of memory. */
+static int key_add(key_set *ks, const hq_ynode *m, int k)
+{
+  if (k < 16 && !ks->cap) return 0;
+  if ((size_t)(k + 1) * 2 > ks->cap) {
+    size_t cap = ks->cap ? 2 * ks->cap : 64;
+    while ((size_t)(k + 1) * 2 > cap) cap *= 2;
+    int *slot = calloc(cap, sizeof *slot);
+    if (!slot) return -1;
+    free(ks->slot);
+    ks->slot = slot, ks->cap = cap;
+    for (int i = 0; i < k; i++) {
+      size_t h = key_hash(m->keys[i]->text) & (cap - 1);
+      while (slot[h]) h = (h + 1) & (cap - 1);
+      slot[h] = i + 1;
+    }
+  }
+  size_t h = key_hash(m->keys[k]->text) & (ks->cap - 1);
+  while (ks->slot[h]) h = (h + 1) & (ks->cap - 1);
+  ks->slot[h] = k + 1;
+  return 0;
+}
+
 static hq_ynode *parse_children(reader *r, hq_ynode *n, yaml_event_type_t end)
 {
   if (++r->depth > 64) {
@@ -86,33 +140,37 @@ static hq_ynode *parse_children(reader *r, hq_ynode *n, yaml_event_type_t end)
     node_free(n);
     return NULL;
   }
+  key_set keys = {NULL, 0};
   for (;;) {
     yaml_event_t ev;
-    if (!yaml_parser_parse(&r->parser, &ev)) { parse_error(r); node_free(n); return NULL; }
+    if (!yaml_parser_parse(&r->parser, &ev)) { parse_error(r); node_free(n); free(keys.slot); return NULL; }
     if (ev.type == end) { yaml_event_delete(&ev); break; }
     hq_ynode *key = NULL;
     if (n->kind == HQ_YNODE_MAPPING) {
       key = parse_node(r, &ev);
-      if (!key) { node_free(n); return NULL; }
+      if (!key) { node_free(n); free(keys.slot); return NULL; }
       if (key->kind != HQ_YNODE_SCALAR) {
         hq_diag_set(r->d, HQ_EINPUT, r->path, key->line, key->column, "mapping keys must be plain words");
-        node_free(key); node_free(n); return NULL;
+        node_free(key); node_free(n); free(keys.slot); return NULL;
       }
-      for (int i = 0; i < n->n; i++)
-        if (strcmp(n->keys[i]->text, key->text) == 0) {
-          hq_diag_set(r->d, HQ_EINPUT, r->path, key->line, key->column,
-                      "duplicate key '%s' (first at line %d)", key->text, n->keys[i]->line);
-          node_free(key); node_free(n); return NULL;
-        }
-      if (!yaml_parser_parse(&r->parser, &ev)) { parse_error(r); node_free(key); node_free(n); return NULL; }
+      int first = key_find(&keys, n, n->n, key->text);
+      if (first >= 0) {
+        hq_diag_set(r->d, HQ_EINPUT, r->path, key->line, key->column,
+                    "duplicate key '%s' (first at line %d)", key->text, n->keys[first]->line);
+        node_free(key); node_free(n); free(keys.slot); return NULL;
+      }
+      if (!yaml_parser_parse(&r->parser, &ev)) { parse_error(r); node_free(key); node_free(n); free(keys.slot); return NULL; }
     }
     hq_ynode *item = parse_node(r, &ev);
-    if (!item || node_append(n, key, item)) {
+    int have_key = key != NULL;
+    if (!item || node_append(n, key, item) || (have_key && key_add(&keys, n, n->n - 1))) {
       if (item) hq_diag_set(r->d, HQ_ENOMEM, r->path, 0, 0, "out of memory");
-      node_free(item); node_free(key); node_free(n);
+      if (item && n->n && n->items[n->n - 1] == item) item = NULL, key = NULL; /* appended: n owns them */
+      node_free(item); node_free(key); node_free(n); free(keys.slot);
       return NULL;
     }
   }
+  free(keys.slot);
   r->depth--;
   return n;
 }

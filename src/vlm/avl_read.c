@@ -278,9 +278,9 @@ static hq_status read_section(reader *r, src_line *kw)
   sec->claf = 1.0;
   sec->line = kw->line;
   if (n >= 6) {
-    if (!is_integer(v[5]) || v[5] < 0)
+    if (!is_integer(v[5]) || v[5] < 0 || v[5] > HQ_AVL_MAX_NSPAN)
       return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col[5],
-                         "Nspan must be a non-negative integer, got %g", v[5]);
+                         "Nspan must be a whole number from 0 to %d, got %g", HQ_AVL_MAX_NSPAN, v[5]);
     sec->nspan = (int)v[5];
   }
   if (n >= 7) {
@@ -524,9 +524,9 @@ static hq_status read_surface_head(reader *r, src_line *kw)
   double v[4] = {0};
   int n = 0, col[4] = {0};
   if ((st = data_numbers(r, "Nchord Cspace [Nspan Sspace]", v, 2, 4, &n, &l, col))) return st;
-  if (!is_integer(v[0]) || v[0] < 1)
+  if (!is_integer(v[0]) || v[0] < 1 || v[0] > HQ_AVL_MAX_NCHORD)
     return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col[0],
-                       "Nchord must be a positive integer, got %g", v[0]);
+                       "Nchord must be a whole number from 1 to %d, got %g", HQ_AVL_MAX_NCHORD, v[0]);
   if (fabs(v[1]) > 3.0)
     return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col[1], "Cspace must be within -3..3, got %g",
                        v[1]);
@@ -536,9 +536,9 @@ static hq_status read_surface_head(reader *r, src_line *kw)
     return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col_after(l->text, 3),
                        "Nspan given without Sspace");
   if (n >= 4) {
-    if (!is_integer(v[2]) || v[2] < 0)
+    if (!is_integer(v[2]) || v[2] < 0 || v[2] > HQ_AVL_MAX_NSPAN)
       return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col[2],
-                         "Nspan must be a non-negative integer, got %g", v[2]);
+                         "Nspan must be a whole number from 0 to %d, got %g", HQ_AVL_MAX_NSPAN, v[2]);
     if (fabs(v[3]) > 3.0)
       return hq_diag_set(r->d, HQ_EINPUT, r->name, l->line, col[3],
                          "Sspace must be within -3..3, got %g", v[3]);
@@ -760,6 +760,8 @@ static hq_status parse(reader *r)
 hq_status hq_avl_parse(const char *text, const char *name, const char *dir, hq_avl **out, hq_diag *d)
 {
   *out = NULL;
+  /* a UTF-8 byte-order mark is not part of the first line (as the YAML and CSV readers take it) */
+  if ((unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF) text += 3;
   reader r;
   memset(&r, 0, sizeof r);
   r.name = name ? name : "";

@@ -47,6 +47,21 @@ static void bad_inputs(void)
   bad(HEAD "WINGS\n", HQ_EINPUT, 6, 1, "unknown keyword");
   bad(HEAD "  SECTION\n0 0 0 2 0\n", HQ_EINPUT, 6, 3, "section before surface");
   bad(HEAD "SURFACE\nWing\n0 1.0\n" SEC2, HQ_EINPUT, 8, 1, "Nchord 0");
+  /* issue 12, defect 9: a count beyond the limit names it; defect 6: a UTF-8 byte-order mark is no
+   * part of the first line (the same error at the same line:column as without it) */
+  bad(HEAD "SURFACE\nWing\n2e9 1.0\n" SEC2, HQ_EINPUT, 8, 1, "Nchord 2e9");
+  bad("\xEF\xBB\xBF" HEAD "SURFACE\nWing\n0 1.0\n" SEC2, HQ_EINPUT, 8, 1, "Nchord 0 after a BOM");
+  {
+    hq_avl *g = NULL;
+    hq_diag d;
+    CHECK(hq_avl_parse(HEAD "SURFACE\nWing\n2e9 1.0\n" SEC2, "bad.avl", NULL, &g, &d) == HQ_EINPUT &&
+          strstr(d.message, "from 1 to 1000") && strstr(d.message, "2e+09"));
+    CHECK(hq_avl_parse(HEAD SURF "SECTION\n0 0 0 2 0 20000 1\nSECTION\n0 7.5 0 1.8 0\n", "bad.avl", NULL, &g, &d) ==
+          HQ_EINPUT && strstr(d.message, "from 0 to 10000") && d.line == 10);
+    CHECK(hq_avl_parse("\xEF\xBB\xBF" HEAD SURF SEC2, "bom.avl", NULL, &g, &d) == HQ_OK && g && g->nsurface == 1 &&
+          strcmp(g->title, "bad case") == 0);
+    hq_avl_free(g);
+  }
   bad(HEAD "SURFACE\nWing\n8 1.0 12\n" SEC2, HQ_EINPUT, 8, 9, "Nspan without Sspace");
   bad(HEAD "SURFACE\nWing\n8 4.5 12 1\n" SEC2, HQ_EINPUT, 8, 3, "Cspace outside -3..3");
   bad(HEAD "SURFACE\nWing\n", HQ_EINPUT, 7, 1, "missing Nchord line");

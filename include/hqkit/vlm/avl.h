@@ -64,6 +64,11 @@ typedef struct {
   int line;             /* line of the SECTION keyword, for messages */
 } hq_avl_section;
 
+/* Panel counts the reader accepts: far beyond any converged lattice (AVL's own builds allow a few
+ * thousand vortices in all), so that a typing slip is an error, not an attempt at 1e9 panels. */
+#define HQ_AVL_MAX_NCHORD 1000
+#define HQ_AVL_MAX_NSPAN 10000
+
 typedef struct {
   char name[HQ_AVL_NAME];
   int nchord;
