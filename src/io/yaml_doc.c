@@ -39,18 +39,25 @@ static hq_ynode *node_new(hq_ynode_kind kind, const yaml_mark_t *m)
   return n;
 }
 
+/* The arrays grow to 4, 8, 16, ... entries when the count reaches a power of two (the capacity
+ * follows from the count), so that a large mapping or sequence is built in linear time. */
 static int node_append(hq_ynode *parent, hq_ynode *key, hq_ynode *item)
 {
-  hq_ynode **items = realloc(parent->items, (size_t)(parent->n + 1) * sizeof *items);
-  if (!items) return -1;
-  parent->items = items;
-  if (parent->kind == HQ_YNODE_MAPPING) {
-    hq_ynode **keys = realloc(parent->keys, (size_t)(parent->n + 1) * sizeof *keys);
-    if (!keys) return -1;
-    parent->keys = keys;
-    keys[parent->n] = key;
+  int n = parent->n;
+  if (n < 4 ? n == 0 : (n & (n - 1)) == 0) {
+    size_t cap = n < 4 ? 4 : 2 * (size_t)n;
+    hq_ynode **items = realloc(parent->items, cap * sizeof *items);
+    if (!items) return -1;
+    parent->items = items;
+    if (parent->kind == HQ_YNODE_MAPPING) {
+      hq_ynode **keys = realloc(parent->keys, cap * sizeof *keys);
+      if (!keys) return -1;
+      parent->keys = keys;
+    }
   }
-  items[parent->n++] = item;
+  if (parent->kind == HQ_YNODE_MAPPING) parent->keys[n] = key;
+  parent->items[n] = item;
+  parent->n = n + 1;
   return 0;
 }
 
